@@ -72,30 +72,31 @@ class Flexible(NamedTuple):
 
 
 @nb.njit(**JIT)
+def shape_times(phi: np.ndarray, n: int, x: np.ndarray) -> tuple:
+    """The six rows of a node's row-major 6 x n shape block times the n-vector x (translation,
+    then rotation; one pass over x, six independent sums that the compiler vectorises)."""
+    s0 = s1 = s2 = s3 = s4 = s5 = 0.0
+    for k in range(n):
+        xk = x[k]
+        s0 += phi[k] * xk
+        s1 += phi[n + k] * xk
+        s2 += phi[2 * n + k] * xk
+        s3 += phi[3 * n + k] * xk
+        s4 += phi[4 * n + k] * xk
+        s5 += phi[5 * n + k] * xk
+    return s0, s1, s2, s3, s4, s5
+
+
+@nb.njit(**JIT)
 def node_states(flex: Flexible, q: np.ndarray, u: np.ndarray, bodies: BodyStates) -> None:
     """Pose and velocity (global) of every FE node that carries a marker."""
+    nb6 = u.shape[0] - q.shape[0]
     for j in range(flex.node_flex.shape[0]):
         f = flex.node_flex[j]
         b, qo, n, po = flex.body[f], flex.qo[f], flex.n[f], flex.node_po[j]
-        nb6 = u.shape[0] - q.shape[0]
-        ux, uy, uz, tx, ty, tz = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-        vx, vy, vz, ox, oy, oz = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-        rotates = flex.node_rotates[j]
-        for k in range(n):
-            qk, vk = q[qo + k], u[nb6 + qo + k]
-            ux += flex.node_phi[po + k] * qk
-            uy += flex.node_phi[po + n + k] * qk
-            uz += flex.node_phi[po + 2 * n + k] * qk
-            vx += flex.node_phi[po + k] * vk
-            vy += flex.node_phi[po + n + k] * vk
-            vz += flex.node_phi[po + 2 * n + k] * vk
-            if rotates:
-                tx += flex.node_phi[po + 3 * n + k] * qk
-                ty += flex.node_phi[po + 4 * n + k] * qk
-                tz += flex.node_phi[po + 5 * n + k] * qk
-                ox += flex.node_phi[po + 3 * n + k] * vk
-                oy += flex.node_phi[po + 4 * n + k] * vk
-                oz += flex.node_phi[po + 5 * n + k] * vk
+        phi = flex.node_phi[po:po + 6 * n]  # rotation rows are zero on a 3-DOF solid node
+        ux, uy, uz, tx, ty, tz = shape_times(phi, n, q[qo:qo + n])
+        vx, vy, vz, ox, oy, oz = shape_times(phi, n, u[nb6 + qo:nb6 + qo + n])
         r = load3x3(bodies.rot, b)
         px, py, pz = flex.node_x[j, 0] + ux, flex.node_x[j, 1] + uy, flex.node_x[j, 2] + uz
         wx, wy, wz = u[6 * b + 3], u[6 * b + 4], u[6 * b + 5]
@@ -112,7 +113,7 @@ def node_states(flex: Flexible, q: np.ndarray, u: np.ndarray, bodies: BodyStates
         bodies.vel[row, 2] = u[6 * b + 2] + gz
         gx, gy, gz = mul_vec(r, wx + ox, wy + oy, wz + oz)
         bodies.omega[row, 0], bodies.omega[row, 1], bodies.omega[row, 2] = gx, gy, gz
-        frame = mul(r, exp_tuple(tx, ty, tz)) if rotates else r
+        frame = mul(r, exp_tuple(tx, ty, tz)) if flex.node_rotates[j] else r
         for i in range(3):
             for c in range(3):
                 bodies.rot[row, i, c] = frame[3 * i + c]
@@ -133,12 +134,9 @@ def generalised_forces(flex: Flexible, q: np.ndarray, u: np.ndarray, gravity: np
         r = load3x3(bodies.rot, b)
         bfx, bfy, bfz = mul_tvec(r, fx, fy, fz)
         btx, bty, btz = mul_tvec(r, tx, ty, tz)
-        px, py, pz = flex.node_x[j, 0], flex.node_x[j, 1], flex.node_x[j, 2]
-        for k in range(n):
-            qk = q[qo + k]
-            px += flex.node_phi[po + k] * qk
-            py += flex.node_phi[po + n + k] * qk
-            pz += flex.node_phi[po + 2 * n + k] * qk
+        # the node's deformed position x + Phi_t q in the body frame, from its pose (node_states)
+        px, py, pz = mul_tvec(r, bodies.pos[row, 0] - bodies.pos[b, 0], bodies.pos[row, 1] - bodies.pos[b, 1],
+                              bodies.pos[row, 2] - bodies.pos[b, 2])
         k6 = 6 * b
         q_out[k6] += fx
         q_out[k6 + 1] += fy
@@ -146,13 +144,11 @@ def generalised_forces(flex: Flexible, q: np.ndarray, u: np.ndarray, gravity: np
         q_out[k6 + 3] += py * bfz - pz * bfy + btx
         q_out[k6 + 4] += pz * bfx - px * bfz + bty
         q_out[k6 + 5] += px * bfy - py * bfx + btz
-        rotates = flex.node_rotates[j]
+        phi = flex.node_phi[po:po + 6 * n]
+        modal = q_out[nb6 + qo:nb6 + qo + n]
         for k in range(n):
-            value = flex.node_phi[po + k] * bfx + flex.node_phi[po + n + k] * bfy + flex.node_phi[po + 2 * n + k] * bfz
-            if rotates:
-                value += (flex.node_phi[po + 3 * n + k] * btx + flex.node_phi[po + 4 * n + k] * bty
-                          + flex.node_phi[po + 5 * n + k] * btz)
-            q_out[nb6 + qo + k] += value
+            modal[k] += (phi[k] * bfx + phi[n + k] * bfy + phi[2 * n + k] * bfz
+                         + phi[3 * n + k] * btx + phi[4 * n + k] * bty + phi[5 * n + k] * btz)
     for f in range(flex.body.shape[0]):
         b, qo, n, mo = flex.body[f], flex.qo[f], flex.n[f], flex.mo[f]
         r = load3x3(bodies.rot, b)

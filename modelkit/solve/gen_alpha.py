@@ -134,7 +134,7 @@ def _store(out: np.ndarray, x: np.ndarray) -> None:
 @nb.njit(**JIT)
 def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray, quat: np.ndarray,
               q: np.ndarray, u: np.ndarray, z: np.ndarray, w: np.ndarray, a: np.ndarray, model: Model,
-              work: Work, scratch: tuple, factors: tuple, tol: float, atol: float, max_iter: int, out_every: int,
+              work: Work, scratch: tuple, factors: tuple, tol: float, atol: float, max_iter: int, slow_iter: int, out_every: int,
               out_time: np.ndarray, out_pos: np.ndarray, out_quat: np.ndarray, out_q: np.ndarray,
               out_u: np.ndarray, out_w: np.ndarray, out_z: np.ndarray, out_force: np.ndarray,
               out_torque: np.ndarray, out_values: np.ndarray, out_exc: np.ndarray, stats: np.ndarray) -> int:
@@ -142,7 +142,7 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
 
     Returns the number of steps done (>= 0), or -(steps done + 1) when Newton did not converge in
     max_iter iterations with the present factors (the caller refreshes them and calls again).
-    A step that converges but needs max_iter - 2 iterations or more ends the call after it
+    A step that converges but needs slow_iter iterations or more ends the call after it
     (stats[4] = 1), so that the caller refreshes the factors before they fail.
     Newton starts from the linear extrapolation 2 w_n - w_{n-1} of the unknowns (from w_n in the
     first step of a call) and stops when |R| <= tol * max(|R_0|, |Q|), |R| <= LOAD_ROUNDOFF
@@ -195,7 +195,7 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
         stats[1] += 1
         _store(w_prev, w_n)
         have_prev = True
-        slow = iterations >= max_iter - 2
+        slow = iterations >= slow_iter
         _store(pos, pos_t)
         _store(quat, quat_t)
         _store(q, q_t)

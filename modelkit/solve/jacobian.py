@@ -11,7 +11,7 @@ length.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
@@ -21,12 +21,37 @@ from modelkit.mbs.assembly import Assembly
 
 @dataclass
 class Graph:
-    """Columns and closed neighbourhoods of the nodes, and their colours."""
+    """Columns and closed neighbourhoods of the nodes, and their colours: of all nodes, and of
+    the nodes other than flexible bodies (`rigid_colours`, for a refresh that keeps the columns
+    of the modal coordinates)."""
 
     columns: list[np.ndarray]
     neighbourhood: list[list[int]]
     colours: list[list[int]]
+    rigid_colours: list[list[int]]
     n: int
+    rows: list[np.ndarray] = field(init=False)  # rows that see the columns of each node
+
+    def __post_init__(self) -> None:
+        self.rows = [np.concatenate([self.columns[r] for r in hood]) for hood in self.neighbourhood]
+
+
+def _colour(nodes: list[int], adjacency: list[set[int]]) -> list[list[int]]:
+    """Greedy distance-2 colouring of `nodes` (two of them share a colour only when no residual
+    row sees both: neither adjacent nor with a common neighbour, among all nodes)."""
+    colour: dict[int, int] = {}
+    for v in nodes:
+        forbidden = {colour.get(x, -1) for x in adjacency[v]}
+        for x in adjacency[v]:
+            forbidden |= {colour.get(y, -1) for y in adjacency[x]}
+        c = 0
+        while c in forbidden:
+            c += 1
+        colour[v] = c
+    groups: list[list[int]] = [[] for _ in range(max(colour.values(), default=-1) + 1)]
+    for v in nodes:
+        groups[colour[v]].append(v)
+    return groups
 
 
 def build_graph(assembly: Assembly) -> Graph:
@@ -49,36 +74,32 @@ def build_graph(assembly: Assembly) -> Graph:
     first_state = 6 * nb_ + assembly.n_modal
     columns = assembly.node_columns() + [np.array([first_state + k]) for k in range(nz)]
     neighbourhood = [sorted({v, *adjacency[v]}) for v in range(nb_ + nz)]
-    colour = [-1] * (nb_ + nz)
-    for v in range(nb_ + nz):
-        forbidden = {colour[x] for x in adjacency[v]}
-        for x in adjacency[v]:
-            forbidden |= {colour[y] for y in adjacency[x]}
-        c = 0
-        while c in forbidden:
-            c += 1
-        colour[v] = c
-    groups: list[list[int]] = [[] for _ in range(max(colour, default=-1) + 1)]
-    for v, c in enumerate(colour):
-        groups[c].append(v)
-    return Graph(columns, neighbourhood, groups, first_state + nz)
+    flexible = {int(b) for b in assembly.flexible.body}
+    rigid = [v for v in range(nb_ + nz) if v not in flexible]
+    return Graph(columns, neighbourhood, _colour(list(range(nb_ + nz)), adjacency), _colour(rigid, adjacency),
+                 first_state + nz)
 
 
 def finite_difference(graph: Graph, x: np.ndarray, f: Callable[[np.ndarray, np.ndarray], None],
-                      relative_step: float = 1e-6, central: bool = False, minimum_step: float = 1.0) -> sp.csc_matrix:
+                      relative_step: float = 1e-6, central: bool = False, minimum_step: float = 1.0,
+                      previous: sp.csc_matrix | None = None) -> sp.csc_matrix:
     """Jacobian of f (called as f(x, out)) at x: one evaluation per colour and column slot, two
     when `central` (error of order step^2 instead of step, for an iteration matrix that lets
     modified Newton converge in one iteration on linear problems). The step of column c is
-    relative_step * max(minimum_step, |x_c|)."""
+    relative_step * max(minimum_step, |x_c|).
+
+    With `previous` (a Jacobian of the same f), only the columns of the nodes other than flexible
+    bodies are differenced and the modal columns are taken from `previous`: a few dozen
+    evaluations instead of one per modal coordinate."""
     n = graph.n
+    colours = graph.colours if previous is None else graph.rigid_colours
     f0 = np.zeros(n)
     f(x, f0)
     fp = np.zeros(n)
     fm = np.zeros(n)
-    rows_of = [np.concatenate([graph.columns[r] for r in graph.neighbourhood[v]]) for v in range(len(graph.columns))]
     rows, cols, vals = [], [], []
     xp = x.copy()
-    for group in graph.colours:
+    for group in colours:
         width = max(len(graph.columns[v]) for v in group)
         for slot in range(width):
             xp[:] = x
@@ -95,10 +116,16 @@ def finite_difference(graph: Graph, x: np.ndarray, f: Callable[[np.ndarray, np.n
                     xp[col] -= 2.0 * step
                 f(xp, fm)
             for v, col, step in perturbed:
-                r = rows_of[v]
+                r = graph.rows[v]
                 rows.append(r)
                 cols.append(np.full(r.shape[0], col))
                 vals.append((fp[r] - fm[r]) / (2.0 * step) if central else (fp[r] - f0[r]) / step)
-    if not rows:
-        return sp.csc_matrix((n, n))
-    return sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
+    fresh = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)) if rows \
+        else sp.csc_matrix((n, n))
+    if previous is None:
+        return fresh
+    kept = np.ones(n)
+    for group in colours:
+        for v in group:
+            kept[graph.columns[v]] = 0.0
+    return (previous @ sp.diags(kept) + fresh).tocsc()

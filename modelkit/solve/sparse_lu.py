@@ -36,13 +36,13 @@ class Factors:
 def _diagonal_ordered(m: sp.csc_matrix, diagonal_first: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     m = m.tocsc()
     m.sort_indices()
-    ptr, idx, val = m.indptr.astype(np.int64), m.indices.astype(np.int64).copy(), m.data.copy()
-    for j in range(m.shape[0]):
-        lo, hi = ptr[j], ptr[j + 1]
-        k = lo + int(np.nonzero(idx[lo:hi] == j)[0][0])
-        target = lo if diagonal_first else hi - 1
-        idx[[k, target]] = idx[[target, k]]
-        val[[k, target]] = val[[target, k]]
+    ptr, idx, val = m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data.copy()
+    column = np.repeat(np.arange(m.shape[1]), np.diff(ptr))
+    diagonal = np.flatnonzero(idx == column)  # one per column, in column order
+    target = ptr[:-1] if diagonal_first else ptr[1:] - 1
+    # swap each column's diagonal entry with its first (last) one; the pairs are disjoint
+    idx[diagonal], idx[target] = idx[target], idx[diagonal]
+    val[diagonal], val[target] = val[target], val[diagonal]
     return ptr, idx, val
 
 
@@ -72,26 +72,37 @@ def sparsified(matrix: sp.spmatrix, tolerance: float) -> sp.csr_matrix:
     """
     m = sp.csr_matrix(matrix, copy=True)
     m.sum_duplicates()
-    rows = np.repeat(np.arange(m.shape[0]), np.diff(m.indptr))
-    diagonal = m.indices == rows
-    size = np.where(diagonal, np.inf, np.abs(m.data))
-    order = np.lexsort((size, rows))  # by row, then by magnitude
-    sorted_size = np.where(diagonal[order], 0.0, size[order])
-    total = np.cumsum(sorted_size)
-    row_start = m.indptr[:-1]
-    before_row = np.where(row_start > 0, total[np.maximum(row_start - 1, 0)], 0.0)
-    running = total - np.repeat(before_row, np.diff(m.indptr))  # sum of this row's entries up to here
-    limit = tolerance * np.abs(m.diagonal())[rows[order]]
-    drop = np.zeros(m.nnz, dtype=bool)
-    drop[order] = (running <= limit) & ~diagonal[order]
-    # The dropped entries go onto the diagonal (as in modified ILU), so that A 1 is kept: a rigid
-    # translation of bodies joined by elements stays force-free, and with it the momentum balance
-    # of each Newton update.
-    lumped = np.bincount(rows[drop], weights=m.data[drop], minlength=m.shape[0])
-    m.data[drop] = 0.0
-    m.data[diagonal] += lumped[rows[diagonal]]
+    m.sort_indices()
+    _drop_smallest(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, tolerance)
     m.eliminate_zeros()
     return m
+
+
+@nb.njit(**JIT)
+def _drop_smallest(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, tolerance: float) -> None:
+    """In each CSR row, zero the smallest off-diagonal entries whose magnitudes sum to at most
+    tolerance |a_ii| and add them to a_ii. The dropped entries go onto the diagonal (as in
+    modified ILU), so that A 1 is kept: a rigid translation of bodies joined by elements stays
+    force-free, and with it the momentum balance of each Newton update."""
+    for i in range(indptr.shape[0] - 1):
+        lo, hi = indptr[i], indptr[i + 1]
+        d = -1
+        for k in range(lo, hi):
+            if indices[k] == i:
+                d = k
+        if d < 0:
+            continue
+        size = np.abs(data[lo:hi])
+        size[d - lo] = np.inf
+        limit = tolerance * abs(data[d])
+        total, lumped = 0.0, 0.0
+        for k in np.argsort(size):
+            total += size[k]
+            if total > limit:
+                break
+            lumped += data[lo + k]
+            data[lo + k] = 0.0
+        data[d] += lumped
 
 
 def factor(matrix: sp.spmatrix, ordering: str = "COLAMD") -> Factors:

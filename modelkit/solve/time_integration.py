@@ -56,6 +56,7 @@ class Statistics:
     steps: int = 0
     newton_iterations: int = 0
     jacobian_updates: int = 0
+    full_jacobian_updates: int = 0  # of those, with the modal columns of flexible bodies differenced too
     static_iterations: int = 0
     subdivided_steps: int = 0  # substep sizes tried where Newton failed on a full step
     step_size: float = 0.0
@@ -129,6 +130,8 @@ class GenAlpha:
     """Fixed-step generalised-alpha with modified Newton; factors refreshed only when needed."""
 
     max_iterations = 8
+    # Newton iterations of a converged step after which the factors are refreshed
+    slow_iterations = 6
     # Forward differences for the iteration matrix: the bundled runs need exactly as many Newton
     # iterations and updates as with central ones (drive_unit_runup: 4.15 per step, 44 updates)
     # at half the evaluations per update.
@@ -142,6 +145,12 @@ class GenAlpha:
     # same wall time) and keeps its exact matrix, as does a linear chain (3 per row: one iteration).
     drop_tolerance = 1e-2
     DENSE_FACTORS = 50
+    # A refresh after slow convergence differences only the columns of the rigid bodies and
+    # element states (where gear meshes and bearings make the matrix stale) and keeps the modal
+    # columns of the flexible bodies (their modal mass and stiffness are constant): a few dozen
+    # evaluations instead of one per modal coordinate. Every FULL_REFRESH-th refresh, after a
+    # failure with partly fresh factors and for substeps, all columns are differenced.
+    FULL_REFRESH = 10
 
     def __init__(self, assembly: Assembly, settings: SolverSettings, newton_atol: float = 1e-10) -> None:
         self.assembly = assembly
@@ -164,6 +173,8 @@ class GenAlpha:
                 self._mass_diagonal[6 * b:6 * b + 3] = a.model.mass[b]
                 self._mass_diagonal[6 * b + 3:6 * b + 6] = np.diag(a.model.inertia[b])
         self._stiffness_scale = 0.0  # N/m: the largest stiffness on a body row, from the last iteration matrix
+        self._matrix: sp.csc_matrix | None = None  # the last iteration matrix for the step h (before sparsifying)
+        self._partial_updates = 0  # since the last full one
 
     def _scratch(self) -> tuple:
         a = self.assembly
@@ -171,9 +182,11 @@ class GenAlpha:
         return (np.zeros(nu + a.n_states), np.zeros((a.n_bodies, 3)), np.zeros((a.n_bodies, 4)), np.zeros(a.n_modal),
                 np.zeros(nu), np.zeros(a.n_states), np.zeros(nu), np.zeros(a.n_states))
 
-    def _factors(self, t, w, a_n, state, work, scratch, graph, h: float | None = None) -> tuple:
-        """LU factors of the iteration matrix d(step residual)/d(w) at the state, for step h."""
+    def _factors(self, t, w, a_n, state, work, scratch, graph, h: float | None = None, partial: bool = False) -> tuple:
+        """LU factors of the iteration matrix d(step residual)/d(w) at the state, for step h;
+        `partial`: keep the modal columns of the last matrix for the step h (FULL_REFRESH)."""
         h = self.h if h is None else h
+        previous = self._matrix if partial and h == self.h and graph.rigid_colours != graph.colours else None
         c, model = self.c, self.assembly.model
         w_n = w.copy()
         pos, quat, q, u, z = state
@@ -186,8 +199,13 @@ class GenAlpha:
         alpha_m, alpha_f, _, beta = self.c
         step = 1e-8 / (h * h * beta * (1.0 - alpha_f) / (1.0 - alpha_m))
         matrix = finite_difference(graph, w, f, relative_step=1e-6, central=self.central_differences,
-                                   minimum_step=step * 1e6)
+                                   minimum_step=step * 1e6, previous=previous)
         self.stats.jacobian_updates += 1
+        if previous is None:
+            self.stats.full_jacobian_updates += 1
+        self._partial_updates = 0 if previous is None else self._partial_updates + 1
+        if h == self.h:
+            self._matrix = matrix
         rows = self._mass_diagonal > 0.0
         position_per_w = h * h * beta * (1.0 - alpha_f) / (1.0 - alpha_m)
         if np.any(rows):
@@ -234,7 +252,7 @@ class GenAlpha:
         w = consistent_accelerations(a, 0.0, *state, work)  # compiles the force kernels
         gen_alpha.integrate(0.0, 0, self.h, self.c, *state, w, w.copy(), a.model, work, scratch,
                             factor(sp.eye(w.shape[0], format="csc")).arrays(), self.tol, self.atol,
-                            self.max_iterations, self.steps_per_output, *buffers, stats_arr)
+                            self.max_iterations, self.slow_iterations, self.steps_per_output, *buffers, stats_arr)
         self.stats.compile_time = time.perf_counter() - compile_start
         state = initial_state(a, self.settings, self.stats)
         t = 0.0
@@ -245,13 +263,13 @@ class GenAlpha:
         factors = self._factors(t, w, acc, state, work, scratch, graph)
         n_total = int(round(t_end / self.h))
         done = 0
-        fresh = True  # the factors were made at the present state
+        fresh = "full"  # the factors were made at the present state ("partial": their rigid-body columns)
         n_out = 0  # samples in the present buffers: a chunk is handed out when they are full
         while done < n_total:
             stats_arr[2] = n_out
             stats_arr[4] = 0.0
             ret = gen_alpha.integrate(t, n_total - done, self.h, self.c, *state, w, acc, a.model, work,
-                                      scratch, factors, self.tol, self._atol(state[0]), self.max_iterations,
+                                      scratch, factors, self.tol, self._atol(state[0]), self.max_iterations, self.slow_iterations,
                                       self.steps_per_output, *buffers, stats_arr)
             steps = ret if ret >= 0 else -ret - 1
             done += steps
@@ -263,13 +281,14 @@ class GenAlpha:
                 yield Chunk(*buffers)
                 buffers, n_out = new_buffers(), 0
             if steps > 0:
-                fresh = False
+                fresh = ""
             if ret >= 0 and not stats_arr[4]:
                 continue
-            if ret >= 0 or not fresh:
+            if ret >= 0 or fresh != "full":
                 # slow convergence, or a failure with factors from earlier steps: refresh them
-                factors = self._factors(t, w, acc, state, work, scratch, graph)
-                fresh = True
+                partial = fresh == "" and self._partial_updates + 1 < self.FULL_REFRESH
+                factors = self._factors(t, w, acc, state, work, scratch, graph, partial=partial)
+                fresh = "partial" if partial else "full"
                 continue
             # Newton fails on this step even with fresh factors (a contact closing, a stick-slip
             # transition): take it in halves, quarters, ... down to 1/64 of the step (the samples
@@ -283,7 +302,7 @@ class GenAlpha:
             if done % self.steps_per_output == 0:
                 yield self._sample(t, state, w, work)
             factors = self._factors(t, w, acc, state, work, scratch, graph)
-            fresh = True
+            fresh = "full"
         if n_out:
             yield Chunk(*(b[:n_out] for b in buffers))
 
@@ -298,7 +317,7 @@ class GenAlpha:
             stats_arr[1] = 0
             stats_arr[2] = 0
             ret = gen_alpha.integrate(t_sub, remaining, sub_h, self.c, *state, w, acc, a.model, work, scratch,
-                                      factors, self.tol, self._atol(state[0]), self.max_iterations, remaining + 1,
+                                      factors, self.tol, self._atol(state[0]), self.max_iterations, self.slow_iterations, remaining + 1,
                                       *buffers, stats_arr)
             steps = ret if ret >= 0 else -ret - 1
             t_sub += steps * sub_h
