@@ -14,6 +14,7 @@ from pathlib import Path
 
 from sqlalchemy.engine import Engine
 
+from modelkit.background import produced_in_background
 from modelkit.kit.errors import KitError
 from modelkit.kit.folder import Entry, Kit
 from modelkit.kit.index import RunRow, kit_sha256, record_run
@@ -70,13 +71,18 @@ def run_scenario(kit: Kit, engine: Engine, system: System, output: Path | None =
     writer = ResultWriter(path, assembly, {"kit_sha256": kit_sha256(engine), "kit": str(kit.root)})
     integ = integrator(assembly, system.solver)
     status, message = "complete", ""
-    try:
+
+    def counted():
+        """The chunks with the solver's counts when each was made (the writer lags behind)."""
         for chunk in integ.chunks(system.solver.t_end):
-            writer.append(chunk)
             s = integ.stats
-            writer.solver_progress(float(chunk.time[-1]), time.perf_counter() - started,
-                                   {"steps": s.steps, "newton_iterations": s.newton_iterations,
-                                    "jacobian_updates": s.jacobian_updates, "subdivided_steps": s.subdivided_steps})
+            yield chunk, {"steps": s.steps, "newton_iterations": s.newton_iterations,
+                          "jacobian_updates": s.jacobian_updates, "subdivided_steps": s.subdivided_steps}
+
+    try:
+        for chunk, counts in produced_in_background(counted()):
+            writer.append(chunk)
+            writer.solver_progress(float(chunk.time[-1]), time.perf_counter() - started, counts)
             if progress is not None:
                 progress(float(chunk.time[-1]), time.perf_counter() - started)
     except SolverFailure as exc:

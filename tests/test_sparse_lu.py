@@ -22,6 +22,20 @@ def test_solve_with_the_factors_matches_a_dense_solve() -> None:
     assert np.allclose(x, np.linalg.solve(a.toarray(), b), rtol=1e-12, atol=1e-12)
 
 
+def test_factors_with_an_earlier_column_permutation_solve_the_new_matrix() -> None:
+    # The integrator orders the columns once per run and factors later matrices (other values,
+    # same pattern) with that permutation: the solve must stay exact and the fill the same.
+    a = _matrix()
+    first = factor(a, "MMD_AT_PLUS_A")
+    b = a.toarray() * 1.5 + np.diag(np.linspace(1.0, 2.0, a.shape[0]))
+    again = factor(sp.csr_matrix(b), first.perm_c)
+    assert again.l_val.size + again.u_val.size == first.l_val.size + first.u_val.size
+    rhs = np.random.default_rng(1).normal(size=a.shape[0])
+    x, tmp = np.zeros_like(rhs), np.zeros_like(rhs)
+    solve(*again.arrays(), rhs, x, tmp)
+    assert np.allclose(x, np.linalg.solve(b, rhs), rtol=1e-12, atol=1e-12)
+
+
 def test_sparsified_drops_the_smallest_entries_within_the_row_budget() -> None:
     a, tol = _matrix(), 0.2
     s = sparsified(a, tol)

@@ -105,12 +105,25 @@ def _drop_smallest(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, to
         data[d] += lumped
 
 
-def factor(matrix: sp.spmatrix, ordering: str = "COLAMD") -> Factors:
-    """SuperLU factors of a square sparse matrix (raises RuntimeError when it is singular)."""
-    lu = splu(sp.csc_matrix(matrix), permc_spec=ordering)
+def factor(matrix: sp.spmatrix, ordering: str | np.ndarray = "COLAMD") -> Factors:
+    """SuperLU factors of a square sparse matrix (raises RuntimeError when it is singular).
+
+    ordering: one of SuperLU's column orderings, or the column permutation `perm_c` of earlier
+    factors of a matrix with (about) the same pattern, which then serves again: the columns are
+    permuted beforehand and factored in their natural order, which saves the ordering's cost
+    (6 of 7.6 ms for the 496 unknowns of the elastic ride with MMD_AT_PLUS_A)."""
+    a = sp.csc_matrix(matrix)
+    if isinstance(ordering, str):
+        lu = splu(a, permc_spec=ordering)
+        perm_c = lu.perm_c.astype(np.int64)
+    else:
+        order = np.argsort(ordering)  # column order[k] of A is column k of the permuted matrix
+        lu = splu(a[:, order], permc_spec="NATURAL")
+        perm_c = np.empty_like(order)
+        perm_c[order] = lu.perm_c
     l_ptr, l_idx, l_val = _diagonal_ordered(lu.L, True)
     u_ptr, u_idx, u_val = _diagonal_ordered(lu.U, False)
-    return Factors(l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, lu.perm_r.astype(np.int64), lu.perm_c.astype(np.int64))
+    return Factors(l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, lu.perm_r.astype(np.int64), perm_c)
 
 
 @nb.njit(**JIT)

@@ -161,7 +161,7 @@ class GenAlpha:
         self.c = gen_alpha.coefficients(settings.rho_inf)
         self.tol, self.atol = settings.rtol, newton_atol  # Newton: |R| <= rtol max(|R_0|, |Q|)
         self.stats = Statistics(step_size=self.h)
-        self.ordering: str | None = None  # column ordering of the LU factors, chosen at the first factorisation
+        self.ordering: np.ndarray | None = None  # column permutation of the LU factors, chosen at the first factorisation
         self.sparsify = False  # factor the sparsified iteration matrix (decided at the first factorisation)
         a = assembly
         nb6 = 6 * a.n_bodies
@@ -218,7 +218,9 @@ class GenAlpha:
             if self.sparsify:
                 matrix = sparsified(matrix, self.drop_tolerance)
             if self.ordering is None:
-                self.ordering = sparsest_ordering(matrix)
+                factors = factor(matrix, sparsest_ordering(matrix))
+                self.ordering = factors.perm_c  # the column permutation serves the whole run
+                return factors.arrays()
             return factor(matrix, self.ordering).arrays()
         except RuntimeError as exc:
             raise SolverFailure(f"the iteration matrix is singular at t = {t:.6g} s ({exc}); a body may have "
