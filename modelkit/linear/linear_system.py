@@ -139,9 +139,21 @@ class LinearSystem:
                 h[i] = c @ np.linalg.solve(s, b) if n_in <= n_out else np.linalg.solve(s.T, c.T).T @ b
         return h
 
+    def _block(self, matrix: np.ndarray, rows: int, columns: int) -> np.ndarray:
+        """An input or output matrix as (rows, columns); the empty default (0, 0) of a system
+        without inputs or outputs becomes the zero-width block of its size."""
+        if matrix.size == 0:
+            return np.zeros((rows, columns))
+        return matrix
+
     def state_space(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """A, B, C, D over the state [x, x', z] (M must be regular)."""
+        """A, B, C, D over the state [x, x', z] (M must be regular); B has a column per input and C
+        a row per output (none: zero-width blocks)."""
         n, m = self.n, self.m
+        n_in, n_out = len(self.inputs), len(self.outputs)
+        b_in = self._block(self.input_matrix, n, n_in)
+        cx, cv = self._block(self.output_position, n_out, n), self._block(self.output_velocity, n_out, n)
+        ca, cz = self._block(self.output_acceleration, n_out, n), self._block(self.output_state, n_out, m)
         minv = np.linalg.inv(self.mass)
         a = np.zeros((2 * n + m, 2 * n + m))
         a[:n, n:2 * n] = np.eye(n)
@@ -151,11 +163,9 @@ class LinearSystem:
         a[2 * n:, :n] = self.state_from_position
         a[2 * n:, n:2 * n] = self.state_from_velocity
         a[2 * n:, 2 * n:] = self.state_rates
-        b = np.zeros((2 * n + m, len(self.inputs)))
-        b[n:2 * n] = minv @ self.input_matrix
-        ca = self.output_acceleration
-        c = np.hstack([self.output_position - ca @ minv @ self.stiffness,
-                       self.output_velocity - ca @ minv @ self.damping,
-                       self.output_state - ca @ minv @ self.state_coupling])
-        d = ca @ minv @ self.input_matrix
+        b = np.zeros((2 * n + m, n_in))
+        b[n:2 * n] = minv @ b_in
+        c = np.hstack([cx - ca @ minv @ self.stiffness, cv - ca @ minv @ self.damping,
+                       cz - ca @ minv @ self.state_coupling])
+        d = ca @ minv @ b_in
         return a, b, c, d

@@ -10,7 +10,6 @@ damping ratio zeta = -Re(lambda) / |lambda|.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -59,16 +58,6 @@ class ComplexModes:
         return self.eigenvalues.size
 
 
-def state_matrix(system: LinearSystem) -> np.ndarray:
-    """A of LinearSystem.state_space() over [x, x', z], without the inputs and outputs (which A
-    does not depend on)."""
-    n = system.n
-    bare = dataclasses.replace(system, inputs=(), input_matrix=np.zeros((n, 0)), outputs=(),
-                               output_position=np.zeros((0, n)), output_velocity=np.zeros((0, n)),
-                               output_acceleration=np.zeros((0, n)), output_state=np.zeros((0, system.m)))
-    return bare.state_space()[0]
-
-
 def complex_modes(system: LinearSystem, fmax_hz: float) -> ComplexModes:
     """Complex modes up to the natural frequency fmax_hz from the eigenvalues of A = state_space()[0].
 
@@ -77,7 +66,7 @@ def complex_modes(system: LinearSystem, fmax_hz: float) -> ComplexModes:
     null space of K in the real modes.
     """
     n = system.n
-    a = state_matrix(system)
+    a = system.state_space()[0]
     eigenvalues, vectors = scipy.linalg.eig(a)
     magnitude = np.abs(eigenvalues)
     oscillating = (eigenvalues.imag > OSCILLATION_TOLERANCE * np.maximum(magnitude, 1.0)) & (

@@ -31,7 +31,6 @@ import scipy.linalg
 
 from modelkit.kit.errors import KitError
 from modelkit.linear.linear_system import LinearSystem
-from modelkit.linear.modal import state_matrix
 
 
 @dataclass(frozen=True)
@@ -48,7 +47,7 @@ class StateModes:
 
 def state_modes(system: LinearSystem, max_frequency: float | None = None) -> StateModes:
     """The eigenvalues and right/left eigenvectors of A up to max_frequency (Hz; all when None)."""
-    lam, right = scipy.linalg.eig(state_matrix(system))
+    lam, right = scipy.linalg.eig(system.state_space()[0])
     left = np.linalg.inv(right)
     scale = 1e-9 * max(1.0, float(np.max(np.abs(lam))))
     keep = lam.imag >= -scale  # one of each conjugate pair; real eigenvalues once
