@@ -9,6 +9,12 @@ as if released from rest under its load, so that it falls onto its stop or conta
 jumping through it; tau grows while the residual falls, which turns the iteration into Newton's
 method near the equilibrium, and shrinks when a step runs into a stiff contact. Unknowns that nothing loads and nothing
 restrains stay where they are.
+
+Convergence: |residual| <= tolerance * scale, the scale being the larger of the weight of the bodies
+and the norm of the element loads (forces in N and torques in N m of every element) at the start and
+at the present iterate, as the time integration's round-off floor LOAD_ROUNDOFF * |element loads|
+(modelkit/solve/gen_alpha.py): a body at rest between stiff elements carries a residual of about
+k eps |x| however small its net force, so a fixed 1 N scale without gravity is below that floor.
 """
 
 from __future__ import annotations
@@ -20,6 +26,7 @@ from scipy.sparse.linalg import spsolve
 from modelkit.mbs.assembly import Assembly
 from modelkit.mbs.forces import evaluate
 from modelkit.mbs.rotations import quat_rotate_increment
+from modelkit.solve.gen_alpha import LOAD_ROUNDOFF
 from modelkit.solve.jacobian import build_graph, finite_difference
 
 
@@ -32,9 +39,10 @@ GROWTH_LIMIT = 10.0  # a step may raise the residual by this factor before the p
 
 
 def static_equilibrium(assembly: Assembly, t: float = 0.0, max_iterations: int = 200,
-                       tolerance: float = 1e-10) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int]:
+                       tolerance: float = LOAD_ROUNDOFF) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int]:
     """Positions, quaternions, modal coordinates and element states in equilibrium at time t;
-    also the Newton iterations."""
+    also the Newton iterations. `tolerance` is relative to the weight and the element loads
+    (module docstring)."""
     nb_, nq = assembly.n_bodies, assembly.n_modal
     nu = 6 * nb_ + nq
     pos0, quat0, z0 = assembly.pos0.copy(), assembly.quat0.copy(), assembly.z0.copy()
@@ -56,10 +64,15 @@ def static_equilibrium(assembly: Assembly, t: float = 0.0, max_iterations: int =
         out[:nu] = gen
         out[nu:] = zdot
 
+    def element_loads() -> float:
+        """Norm of the element loads of the last evaluation (N and N m)."""
+        return float(np.sqrt(np.sum(work.elem_force ** 2) + np.sum(work.elem_torque ** 2)))
+
     graph = build_graph(assembly)
     x = np.zeros(graph.n)
     r = np.zeros(graph.n)
     residual(x, r)
+    start_loads = loads = element_loads()
     flex = assembly.flexible
     masses = assembly.model.mass.copy()
     inertias = assembly.model.inertia.copy()
@@ -67,10 +80,11 @@ def static_equilibrium(assembly: Assembly, t: float = 0.0, max_iterations: int =
         masses[b], inertias[b] = flex.mass[f], flex.inertia[f]
     inertia_rows = np.concatenate([np.concatenate([[m, m, m], np.diag(j)]) for m, j in zip(masses, inertias)]
                                   + [np.ones(nq + assembly.n_states)])
-    scale = max(1.0, float(np.abs(masses).sum() * np.linalg.norm(assembly.model.gravity)))
+    weight = float(np.abs(masses).sum() * np.linalg.norm(assembly.model.gravity))
     tau = 0.0  # s, pseudo time step: set from the first residual
     norm = float(np.linalg.norm(r))
     for iteration in range(max_iterations):
+        scale = max(weight, start_loads, loads)
         if norm <= tolerance * scale:
             q, z = apply(x)
             return pos.copy(), quat.copy(), q, z, iteration
@@ -101,10 +115,11 @@ def static_equilibrium(assembly: Assembly, t: float = 0.0, max_iterations: int =
             tau *= 0.25  # the step ran into a stiff contact: shorter pseudo time
         x -= dx
         r[:] = trial
+        loads = element_loads()  # the last evaluation was at the accepted x
         # the pseudo time doubles after each step that did not raise the residual (Newton's method in
         # the limit: the shift falls by 4 per step) and stays after one that raised it
         if new_norm <= norm:
             tau *= 2.0
         norm = new_norm
     raise EquilibriumError(f"no static equilibrium after {max_iterations} Newton iterations "
-                           f"(residual {np.linalg.norm(r):.3g} N)")
+                           f"(residual {norm:.3g} N, tolerance {tolerance * max(weight, start_loads, loads):.3g} N)")
