@@ -4,10 +4,12 @@ description: >
   The e-powertrain on a bench at motor_torque (seed 004: 150 N m), the operating point of the modal
   analyses: a brake torque on the output flange takes the motor torque through the overall ratio (both
   switched on together over ramp_time, so that they balance at every instant and the gears and bearings
-  carry the operating load), and a dynamometer at output_speed centres the output flange through a
-  torsionally soft coupling (1 N m/rad: it carries no operating torque, so that a virtual EM spring
-  between rotor and stator is not preloaded either). A modal analysis' `at: speed=0 rpm` settles the
-  loaded standstill.
+  carry the operating load), and a dynamometer at output_speed holds the output flange through the
+  bench side shaft. The torques balance, so the side shaft carries no operating torque and a virtual EM
+  spring between rotor and stator is not preloaded either; its torsional stiffness fixes the angle of
+  the drive line, which a nearly free side shaft would leave to parasitic torques (the gear meshes'
+  0.1 % lever-arm imbalance wound a 1 N m/rad coupling by more than a radian). A modal analysis'
+  `at: static` is the loaded standstill.
 parameters:
   motor_torque:
     unit: N*m
@@ -32,12 +34,13 @@ instances:
     description: load machine on the output flange, axis along +y
   side_shaft:
     component: shaft_coupling
-    description: the output's connection to the dynamometer, stiff radially and axially, torsionally soft
+    description: the output's connection to the dynamometer, the bench side shaft
     parameters:
       radial_stiffness: 50 kN/mm
       axial_stiffness: 20 kN/mm
       tilt_stiffness: 5 kN*m/rad
-      torsional_stiffness: 0.001 kN*m/rad
+      # engineering estimate: a 30 mm steel side shaft of 1.27 m, G I_p / L = 80 GPa * 7.95e-8 m^4 / 1.27 m
+      torsional_stiffness: 5 kN*m/rad
 connections:
   side_shaft.a: output_flange
   side_shaft.b: dynamometer.flange

@@ -1,9 +1,9 @@
 kind: scenario
 schema: 1
 description: >
-  Seed 004's modal analysis without EM stiffness: the e-powertrain on the bench at 150 N m (loaded
-  standstill: the brake takes the motor torque, gears and bearings carry it; the gyroscopic terms of
-  the speed are left out) with the machine whose air-gap torque does not depend on the rotor angle
+  Seed 004's modal analysis without EM stiffness: the e-powertrain on the bench at 150 N m (the
+  static equilibrium of the loaded standstill: the brake takes the motor torque, gears and bearings
+  carry it; the gyroscopic terms of the speed are left out) with the machine whose air-gap torque does not depend on the rotor angle
   (implementation pmsm, as in seed 004's linearised model) and no virtual EM spring. Response point:
   the out-of-plane acceleration of the inverter cover per unit motor torque (rotor to stator).
   Scenario epowertrain_modal_em differs by one swap (em_spring: torsional).
@@ -20,8 +20,7 @@ solver:
   initial: rest
 analysis:
   type: modal
-  at: speed=0 rpm
-  settle: 0.3 s  # 20 ms torque ramp, then the mount and housing modes decay
+  at: static  # the loaded standstill: motor torque and brake at their full value (no switch-on ramp)
   fmin: 100 Hz
   fmax: 2 kHz
   df: 1 Hz

@@ -93,7 +93,7 @@ KIT = {
         base: chain2
         loadcase: shaken
         solver: {t_end: 0.2 s, output_rate: 1000 Hz}
-        analysis: {at: t=0.1234 s}
+        analysis: {at: t=0.123 s}
         """,
     "scenarios/chain2.yaml": """
         kind: scenario

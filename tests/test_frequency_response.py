@@ -227,13 +227,13 @@ def test_operating_point_at_an_instant_of_the_result_file(kit: Path) -> None:
     system, _ = analysis_system(kit_obj, scenario_entry(kit_obj, "chain2_shaken"), Changes())
     # through `base: chain2`: `at` from chain2_shaken, inputs, outputs and frequencies from chain2
     a = system.analysis
-    assert (a.at, a.at_value) == ("time", pytest.approx(0.1234)) and a.fmax == 100.0
+    assert (a.at, a.at_value) == ("time", pytest.approx(0.123)) and a.fmax == 100.0
     assert [i.name for i in a.inputs] == ["f1", "f2"] and len(a.outputs) == 4
     path = kit / "results" / "chain2_shaken.h5"
     assembly, point = operating_point(system, path)
     with open_result(path) as r:
-        i = int(np.argmin(np.abs(r.time - 0.1234)))
-        assert r.time[i] == pytest.approx(0.123)  # the nearest sample at 1000 Hz
+        i = int(np.argmin(np.abs(r.time - 0.123)))
+        assert r.time[i] == pytest.approx(0.123, abs=1e-12)  # a sample at 1000 Hz
         np.testing.assert_array_equal(point.pos[assembly.body_paths.index("m2.body")],
                                       r["bodies/m2.body/position"].data[i])
         np.testing.assert_array_equal(point.u[6:9], r["bodies/m2.body/velocity"].data[i])
@@ -245,6 +245,13 @@ def test_operating_point_at_an_instant_of_the_result_file(kit: Path) -> None:
     # an instant outside the run, and a result file of a changed scenario: exit 2, naming the file
     result = cli("frf", "chain2_shaken", "--at", "t=5 s")
     assert result.exit_code == 2 and "results/chain2_shaken.h5" in result.stderr and "outside" in result.stderr
+    # an instant between two samples (1 ms apart): exit 2 naming the file and both neighbours, no
+    # interpolated state (operating_point.py) and nothing written
+    before = sorted((kit / "results").iterdir())
+    result = cli("frf", "chain2_shaken", "--at", "t=0.1234 s")
+    assert result.exit_code == 2, result.stderr
+    assert "results/chain2_shaken.h5:" in result.stderr and "between the samples 0.123 s and 0.124 s" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and sorted((kit / "results").iterdir()) == before
     result = cli("frf", "chain2_shaken", "--set", "m2.m=1.5 kg")
     assert result.exit_code == 2 and "different version of the scenario" in result.stderr
 
