@@ -255,6 +255,29 @@ def test_pinion_rotation_gives_c_gamma_b_rb1_dtheta_along_the_line_of_action(bet
     assert b.force[0] == pytest.approx(-b.force[1], abs=1e-9)
 
 
+@pytest.mark.parametrize("beta", [0.0, 20 * DEG])
+def test_torques_keep_the_base_radius_ratio_when_the_centres_move_apart(beta: float) -> None:
+    """Bearings deflect under the tooth load: with the wheel centre 40 um further away (and
+    10 um sideways) the line of action of involutes is still tangent to both base circles
+    (cos alpha_wt' = (r_b1 + r_b2) / a'), so the torques about the gear axes are r_b1 F and
+    r_b2 F exactly and the two forces are collinear (no net moment on the pair). With the
+    reference line of action the torque ratio is off by 40 um / r_w2 (1.7e-4 here), which a
+    gearbox held only by its side shafts cannot balance."""
+    m = Mesh(properties(helix_angle=beta))
+    rb1, rb2 = m.g.base_radii
+    shift = np.array([40e-6, 10e-6, 0.0])
+    b = m.turned(0.1, 30e-6 / rb1, d2=shift)  # 30 um along the line of action, 14 um of it taken by the shift
+    m.load(b)
+    t_pinion, t_wheel = b.torque[0, 2], b.torque[1, 2]  # about the COMs = gear centres
+    assert abs(t_pinion) > 10.0
+    assert t_wheel / t_pinion == pytest.approx(rb2 / rb1, rel=1e-12)
+    # momentum: equal and opposite forces; angular momentum: no net moment about the origin
+    np.testing.assert_allclose(b.force[0], -b.force[1], atol=1e-9 * np.abs(b.force).max())
+    centres = b.pos[:2]
+    moment = sum(np.cross(centres[k], b.force[k]) + b.torque[k] for k in range(2))
+    assert np.abs(moment).max() < 1e-9 * abs(t_pinion)
+
+
 def test_mesh_phase_advances_z1_cycles_per_pinion_revolution() -> None:
     """f_z = z n / 60: the mesh phase at the face centre is z1 theta1 / (2 pi) mod 1."""
     m = Mesh(properties(mesh_phase=0.25))
@@ -388,11 +411,18 @@ def test_backlash_gap_and_back_flank_contact() -> None:
     z = np.array([0.0, 0.0, 1.0])
     ahead = m.load(m.bodies(rot(z, theta + 2 * math.pi / 20 + 5e-6 / rb1), rot(z, -0.5 * theta)))[0]
     assert ahead == pytest.approx(m.load(m.turned(theta, 5e-6 / rb1))[0], rel=1e-6)
-    # a centre distance opened by 5 um: both flanks 5 um sin(alpha_wt) further apart
+    # a centre distance opened by 5 um: the involutes' line of action turns to the working
+    # pressure angle of a + da, cos(alpha') = (r_b1 + r_b2) / (a + da), and both flanks are
+    # (r_b1 + r_b2) (inv alpha' - inv alpha_wt) further apart (about da sin(alpha_wt))
     da = 5e-6
     f_open, _ = m.load(m.turned(theta, 10e-6 / rb1, d2=np.array([da, 0.0, 0.0])))
-    f_ref, _ = m.load(m.turned(theta, (10e-6 - da * math.sin(alpha_wt)) / rb1))
-    assert f_open == pytest.approx(f_ref, rel=1e-6)
+    rb = sum(g.base_radii)
+    alpha_open = math.acos(rb / (m.a + da))
+    opening = rb * (involute(alpha_open) - involute(alpha_wt))
+    assert opening == pytest.approx(da * math.sin(alpha_wt), rel=1e-3)
+    f_ref, _ = m.load(m.turned(theta, (10e-6 - opening) / rb1))
+    assert f_open == pytest.approx(np.linalg.norm(f_ref) * np.array([math.sin(alpha_open), math.cos(alpha_open), 0.0]),
+                                   rel=1e-6)
 
 
 # ---------------------------------------------------------------------------------------------

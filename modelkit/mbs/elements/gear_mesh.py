@@ -11,8 +11,11 @@ the mesh frame from the markers alone: z1 the pinion axis, e_c the unit centre l
 pinion to the wheel (perpendicular to z1), e_t = z1 x e_c. The pinion turns about +z1; its drive
 flank pushes the wheel along the transverse line of action t = sin(alpha_wt) e_c + cos(alpha_wt) e_t
 (the separating force points away from the pinion), its back flank along
-t_b = sin(alpha_wt) e_c - cos(alpha_wt) e_t. Tooth normals (plane of action; beta_b signed,
-> 0 right-hand pinion, ISO 21771):
+t_b = sin(alpha_wt) e_c - cos(alpha_wt) e_t, with the working pressure angle and pitch radii of the
+present centre distance |d_perp| (cos alpha_wt = (r_b1 + r_b2) / |d_perp|, r_wi = r_bi / cos alpha_wt:
+the line of action of involutes stays tangent to both base circles when the bearings deflect), so
+that the torques about the axes are exactly r_b1 F and r_b2 F and the two forces are collinear.
+Tooth normals (plane of action; beta_b signed, > 0 right-hand pinion, ISO 21771):
 
     n   = cos(beta_b) t   - sin(beta_b) z1        drive flank
     n_b = cos(beta_b) t_b + sin(beta_b) z1        back flank
@@ -22,9 +25,12 @@ point P_k = x_pinion + r_w1 e_c + zeta_k z1, as the normal displacement of the p
 material point there minus the wheel's (small relative motion, rigid-motion invariant):
 
     rot  = r_b1 theta_1 + r_b2 theta_2                         (transverse, wrapped to one base pitch)
-    u_k  = (|d_perp| - a_ref) e_c + d_ax z1 + zeta_k w + r_w2 (z2 . e_c) z1
-    delta_k   = cos(beta_b) rot - n . u_k                      drive flank
-    delta_b,k = -cos(beta_b) rot - n_b . u_k - j_bn            back flank (j_bn normal backlash)
+    open = (r_b1 + r_b2) (inv alpha_wt - inv alpha_wt,ref)     (centre distance |d_perp| against a_ref)
+    u_k  = d_ax z1 + zeta_k w + r_w2 (z2 . e_c) z1
+    delta_k   = cos(beta_b) (rot - open) - n . u_k             drive flank
+    delta_b,k = -cos(beta_b) (rot + open) - n_b . u_k - j_bn   back flank (j_bn normal backlash)
+
+(inv a = tan a - a; the opening is the exact involute one, d open / d|d_perp| = sin alpha_wt).
 
 theta_i is the angle of marker i's x axis about z1 measured from e_c, less its value at the
 reference pose (stored by `pack`), so the angles need no state: the mesh depends on the
@@ -90,10 +96,10 @@ from modelkit.mbs.kinematics import BodyStates, Markers, apply_at, marker_state
 from modelkit.mbs.rotations import JIT
 
 # params columns
-SLICES, WIDTH, RB1, RB2, RW1, RW2, SIN_AW, COS_AW, COS_BB, SIN_BB = range(10)
-PITCH, EPS, K_SLICE, BETA_D, BACKLASH, A_REF, PHI1, PHI2, PHASE0, PHASE_Z = range(10, 20)
-TIP_RELIEF, TIP_LENGTH, CROWNING, TE_START, TE_COUNT, K_MEAN = range(20, 26)
-N_PARAMS = 26
+SLICES, WIDTH, RB1, RB2, COS_BB, SIN_BB = range(6)
+PITCH, EPS, K_SLICE, BETA_D, BACKLASH, A_REF, PHI1, PHI2, PHASE0, PHASE_Z = range(6, 16)
+TIP_RELIEF, TIP_LENGTH, CROWNING, TE_START, TE_COUNT, K_MEAN = range(16, 22)
+N_PARAMS = 22
 
 PARALLEL_TOLERANCE = math.cos(math.radians(1.0))  # the marker z axes must agree within 1 deg
 CENTRE_TOLERANCE = 0.01  # relative deviation of the marker distance from the backlash-free a_w
@@ -169,7 +175,6 @@ def pack(properties: dict, pose_from: tuple, pose_to: tuple, add_table, inertia_
     phi1 = math.atan2(float(x1 @ e_t), float(x1 @ e_c))
     phi2 = math.atan2(float(x2 @ e_t), float(x2 @ e_c))
     rb1, rb2 = g.base_radii
-    rw1, rw2 = g.working_pitch_radii
     alpha_wt = g.working_pressure_angle
     beta_b = math.copysign(g.base_helix_angle, properties.get("helix_angle", 0.0))
     cos_bb = math.cos(beta_b)
@@ -216,8 +221,7 @@ def pack(properties: dict, pose_from: tuple, pose_to: tuple, add_table, inertia_
     if table is not None and (table[0][0] > 0.0 or table[-1][0] < 1.0):
         raise ValueError("the transmission_error table must cover one mesh cycle, phase 0 to 1")
     start, count = add_table(table)
-    return [float(slices), width, rb1, rb2, rw1, rw2, math.sin(alpha_wt), math.cos(alpha_wt), cos_bb,
-            math.sin(beta_b), pbt, eps, k_slice, damping / k_mean, backlash, a_ref, phi1, phi2,
+    return [float(slices), width, rb1, rb2, cos_bb, math.sin(beta_b), pbt, eps, k_slice, damping / k_mean, backlash, a_ref, phi1, phi2,
             properties.get("mesh_phase", 0.0), math.tan(beta_b) / pbt, tip_relief, tip_length,
             properties.get("lead_crowning", 0.0), start, count, k_mean]
 
@@ -253,7 +257,17 @@ def _mesh(i: int, j: int, p: np.ndarray, markers: Markers, bodies: BodyStates, x
     th1 = math.atan2(a0[0] * etx + a0[3] * ety + a0[6] * etz, a0[0] * ecx + a0[3] * ecy + a0[6] * ecz) - p[PHI1]
     th2 = math.atan2(a1[0] * etx + a1[3] * ety + a1[6] * etz, a1[0] * ecx + a1[3] * ecy + a1[6] * ecz) - p[PHI2]
     rb1, rb2, pbt = p[RB1], p[RB2], p[PITCH]
-    sa, ca, cbb, sbb = p[SIN_AW], p[COS_AW], p[COS_BB], p[SIN_BB]
+    cbb, sbb = p[COS_BB], p[SIN_BB]
+    # working pressure angle and pitch radii at the present centre distance (involutes: the line
+    # of action stays tangent to both base circles), so that the pair's torques are exactly
+    # r_b1 F and r_b2 F and the forces are collinear, whatever the bearings' deflection
+    ca = min((rb1 + rb2) / dist, 1.0)
+    sa = math.sqrt(1.0 - ca * ca)
+    rw1, rw2 = rb1 / ca, rb2 / ca
+    # the flanks' separation along the line of action grows with the centre distance as
+    # (r_b1 + r_b2) inv(alpha_wt) (its derivative is sin(alpha_wt): the force law is conservative)
+    alpha, alpha_ref = math.acos(ca), math.acos(min((rb1 + rb2) / p[A_REF], 1.0))
+    opening = (rb1 + rb2) * ((math.tan(alpha) - alpha) - (math.tan(alpha_ref) - alpha_ref))
     backlash = p[BACKLASH]
     # transverse relative rotation, wrapped into the base pitch centred in the backlash
     half_gap = 0.5 * backlash / cbb
@@ -265,18 +279,16 @@ def _mesh(i: int, j: int, p: np.ndarray, markers: Markers, bodies: BodyStates, x
     wx, wy, wz = a1[2] - c12 * z1x, a1[5] - c12 * z1y, a1[8] - c12 * z1z
     w_c = wx * ecx + wy * ecy + wz * ecz
     w_t = wx * etx + wy * ety + wz * etz
-    d_rad = dist - p[A_REF]
-    axial = d_ax + p[RW2] * w_c
-    d0 = cbb * rot - cbb * sa * d_rad + sbb * axial
+    axial = d_ax + rw2 * w_c
+    d0 = cbb * rot - cbb * opening + sbb * axial
     d1 = -cbb * (sa * w_c + ca * w_t)
-    db0 = -cbb * rot - cbb * sa * d_rad - sbb * axial - backlash
+    db0 = -cbb * rot - cbb * opening - sbb * axial - backlash
     db1 = -cbb * (sa * w_c - ca * w_t)
     # normals and rates at the pitch points
     tx, ty, tz = sa * ecx + ca * etx, sa * ecy + ca * ety, sa * ecz + ca * etz
     bx, by, bz = sa * ecx - ca * etx, sa * ecy - ca * ety, sa * ecz - ca * etz
     nx, ny, nz = cbb * tx - sbb * z1x, cbb * ty - sbb * z1y, cbb * tz - sbb * z1z
     mx, my, mz = cbb * bx + sbb * z1x, cbb * by + sbb * z1y, cbb * bz + sbb * z1z
-    rw1 = p[RW1]
     p0x, p0y, p0z = xi + rw1 * ecx, yi + rw1 * ecy, zi + rw1 * ecz
     sx, sy, sz = p0x - xi, p0y - yi, p0z - zi
     ux, uy, uz = p0x - xj, p0y - yj, p0z - zj
