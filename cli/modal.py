@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -43,12 +44,18 @@ def modal(
         study = modal_study(system, output, fmax_hz, coupling, markers, sensitivity, compare,
                             kit_obj.root / "results" / f"{system.scenario}.h5")
     a = study.analysis
+    spin = a.system.spinning[0] if a.system.spinning else None
+    whirl = {1: "forward", -1: "backward", 0: "-"}
     rows = [[r.number, f"{r.frequency_hz:.4g}", f"{r.damping_ratio:.4f}", r.dominant_body,
-             r.dominant_coordinate.rpartition(".")[2], f"{100 * r.share:.0f} %"] for r in mode_table(a)]
+             r.dominant_coordinate.rpartition(".")[2], f"{100 * r.share:.0f} %", *([whirl[r.whirl]] if spin else [])]
+            for r in mode_table(a)]
+    spinning = (f"; frequencies seen from the ground, whirl of {spin.body} at {spin.speed * 30 / math.pi:.6g} rpm"
+                + ("" if spin.axisymmetric else " (not axisymmetric: the model of the operating instant)")) if spin else ""
     views.console.print(views.table(
         escape(f"{system.scenario} at {a.system.operating_point}: {a.modes.count} modes up to {a.fmax_hz:g} Hz "
-               f"({a.rigid_body_modes} rigid-body), {a.system.n} coordinates, {a.system.m} element states"),
-        ["mode", "f [Hz]", "damping ratio", "dominant body", "coordinate", "energy share"], rows))
+               f"({a.rigid_body_modes} rigid-body), {a.system.n} coordinates, {a.system.m} element states{spinning}"),
+        ["mode", "f [Hz]", "damping ratio", "dominant body", "coordinate", "energy share", *(["whirl"] if spin else [])],
+        rows))
     if study.sensitivities is not None:
         s = study.sensitivities
         table = Table(title="df/ds [Hz] of the real modes, element stiffness scaled by (1 + s)", title_justify="left")

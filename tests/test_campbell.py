@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -9,6 +11,8 @@ from modal_helpers import matrix_system
 from rotor_helpers import rigid_rotor, rpm
 
 from modelkit.linear.campbell import campbell, write_campbell_plot
+from modelkit.linear.linear_system import SpinningBody
+from modelkit.linear.spin import rigid_body_generator
 from modelkit.linear.linearize import linearize
 from modelkit.linear.operating_point import static_point
 from modelkit.mbs.assembly import assemble
@@ -27,7 +31,10 @@ def spinning_disk(spin_rad_s: float):
     k = np.diag([1e12, 1e12, 1.3e12, 0.0, k_t, k_t])
     d = np.zeros((6, 6))
     d[4, 5], d[5, 4] = i_p * spin_rad_s, -i_p * spin_rad_s
-    return matrix_system(m, d, k, tuple(f"rotor.{c}" for c in RIGID)), (i_p, i_d, k_t)
+    system = matrix_system(m, d, k, tuple(f"rotor.{c}" for c in RIGID))
+    x = np.array([1.0, 0.0, 0.0])
+    spinning = (SpinningBody("rotor", spin_rad_s, (1.0, 0.0, 0.0), rigid_body_generator(x, x), True),)
+    return replace(system, spinning=spinning if spin_rad_s > 0 else ()), (i_p, i_d, k_t)
 
 
 def test_gyroscopic_split_and_whirl_directions_against_closed_form(tmp_path):
@@ -35,7 +42,7 @@ def test_gyroscopic_split_and_whirl_directions_against_closed_form(tmp_path):
     # tests/test_rotor.py): Id w^2 -/+ Ip W w - k_t = 0, forward w = (Ip W + R) / (2 Id),
     # backward w = (-Ip W + R) / (2 Id), R = sqrt((Ip W)^2 + 4 Id k_t)
     speeds = np.array([0.0, 100.0, 300.0, 600.0])
-    data = campbell(lambda w: (spinning_disk(w)[0], ("rotor", "x")), speeds, 200.0)
+    data = campbell(lambda w: spinning_disk(w)[0], speeds, 200.0)
     _, (i_p, i_d, k_t) = spinning_disk(0.0)
     root = np.sqrt((i_p * speeds) ** 2 + 4 * i_d * k_t)
     forward = (i_p * speeds + root) / (2 * i_d) / (2 * np.pi)
@@ -62,7 +69,7 @@ def test_tracking_follows_a_mode_through_a_crossing():
     speeds = np.array([0.0, 20.0, 40.0, 60.0, 80.0])
 
     def system(w: float):
-        return matrix_system(np.eye(2), np.diag([0.1, 0.1]), np.diag([k0 + c * w * w, k_b]), ("a.x", "b.x")), None
+        return matrix_system(np.eye(2), np.diag([0.1, 0.1]), np.diag([k0 + c * w * w, k_b]), ("a.x", "b.x"))
 
     data = campbell(system, speeds, 40.0)
     f_a = np.sqrt((k0 + c * speeds ** 2) / m) / (2 * np.pi)
@@ -106,7 +113,7 @@ def test_campbell_of_a_rigid_rotor_against_ross():
 
     def at(spin: float):
         assembly = assemble(rigid_rotor(mass, 0.5, i_p, i_d, spin))
-        return linearize(assembly, static_point(assembly)), (("rotor", "x") if spin > 0 else None)
+        return linearize(assembly, static_point(assembly))
 
     speeds = sorted(ROSS_JEFFCOTT)
     data = campbell(at, [rpm(s) for s in speeds], 600.0)

@@ -1,15 +1,13 @@
 """Campbell data: the complex modes over a speed, tracked by MAC between neighbouring speeds, with
-the whirl direction of a spinning body, and its diagram with order lines.
+the whirl direction of the fastest spinning body, and its diagram with order lines.
 
 Tracking: the modes up to fmax at the first speed open the tracks; at each next speed the modes up
 to TRACKING_MARGIN * fmax are paired with the previous speed's by the largest summed MAC
 (modelkit.linear.mac.pair_modes), so a track follows its shape through crossings instead of its
 rank in frequency. A track whose mode is lost (MAC below the threshold) ends (NaN).
 
-Whirl direction of a body spinning about a coordinate axis a: the time-averaged angular momentum
-of the lateral motion of its centre and tilt, -w Im(conj(U_1) U_2) per coordinate pair (1, 2
-perpendicular to a in the right-handed order), weighted with the mass and the diametral
-inertia; forward when it points along the spin.
+Frequencies are those seen from the ground (the linear models are in non-rotating coordinates,
+modelkit/linear/linearize.py) and the whirl directions those of modelkit.linear.spin.
 """
 
 from __future__ import annotations
@@ -20,18 +18,14 @@ from pathlib import Path
 
 import numpy as np
 
-from modelkit.linear import coordinates as coords
 from modelkit.linear.linear_system import LinearSystem
 from modelkit.linear.mac import mac_matrix, pair_modes
-from modelkit.linear.modal import ComplexModes, complex_modes
+from modelkit.linear.modal import complex_modes
+from modelkit.linear.spin import whirl_directions
 from modelkit.post.plots import Line, campbell_plot
 
 TRACKING_MARGIN = 1.5
 TRACKING_THRESHOLD = 0.3
-# lateral share of a mode's kinetic energy below which the spinning body does not whirl in it,
-# and circularity |sense| / lateral below which its orbit is a line (no direction)
-NO_WHIRL = 1e-3
-LATERAL = {"x": ("y", "z"), "y": ("z", "x"), "z": ("x", "y")}
 
 
 @dataclass(frozen=True)
@@ -46,41 +40,16 @@ class CampbellData:
     whirl: np.ndarray  # (s, k) int
 
 
-def whirl_directions(system: LinearSystem, modes: ComplexModes, body: str, axis: str) -> np.ndarray:
-    """(k,) +1 forward, -1 backward, 0 no lateral motion of `body` spinning about its coordinate
-    axis `axis` (x, y or z; -x, -y, -z for a negative spin)."""
-    spin_sign = -1 if axis.startswith("-") else 1
-    first, second = LATERAL[axis.lstrip("-")]
-    index = {c: i for i, c in enumerate(system.coordinates)}
-    rows = coords.rigid_rows(system.coordinates, body)
-    weights = np.diag(system.mass)[rows]
-    sense = np.zeros(modes.count)
-    lateral = np.zeros(modes.count)
-    for prefix, offset in (("", 0), ("r", 3)):
-        u1 = modes.shapes[index[f"{body}.{prefix}{first}"]]
-        u2 = modes.shapes[index[f"{body}.{prefix}{second}"]]
-        weight = weights[offset + "xyz".index(first)]
-        sense += -weight * np.imag(np.conj(u1) * u2)
-        lateral += weight * 0.5 * (np.abs(u1) ** 2 + np.abs(u2) ** 2)
-    total = np.real(np.einsum("ik,ij,jk->k", np.conj(modes.shapes), system.mass, modes.shapes))
-    direction = spin_sign * np.sign(sense).astype(int)
-    direction[(lateral <= NO_WHIRL * total) | (np.abs(sense) <= NO_WHIRL * lateral)] = 0  # still or planar
-    return direction
-
-
-Spinning = tuple[str, str] | None  # (body path, spin axis of its coordinates: x, y, z or -x, -y, -z)
-
-
-def campbell(linearise_at: Callable[[float], tuple[LinearSystem, Spinning]], speeds: Sequence[float],
-             fmax_hz: float, speed_unit: str = "rad/s") -> CampbellData:
-    """Linearise at each speed (rad/s or m/s) and track the complex modes by MAC; linearise_at
-    returns the system and the spinning body there (for the whirl directions) or None."""
+def campbell(linearise_at: Callable[[float], LinearSystem], speeds: Sequence[float], fmax_hz: float,
+             speed_unit: str = "rad/s") -> CampbellData:
+    """Linearise at each speed (rad/s or m/s) and track the complex modes by MAC; the whirl
+    directions are those of the fastest spinning body of each system (LinearSystem.spinning)."""
     speeds = np.asarray(speeds, dtype=float)
     previous: np.ndarray | None = None
     for step, speed in enumerate(speeds):
-        system, spinning = linearise_at(float(speed))
+        system = linearise_at(float(speed))
         modes = complex_modes(system, fmax_hz if step == 0 else TRACKING_MARGIN * fmax_hz)
-        whirl = whirl_directions(system, modes, *spinning) if spinning else np.zeros(modes.count, dtype=int)
+        whirl = whirl_directions(system, modes.shapes)
         if previous is None:
             order = np.arange(modes.count)
             frequencies = np.full((speeds.size, modes.count), np.nan)

@@ -17,6 +17,12 @@ dynamic stiffness
 
 where dS_k are the changes of frequency-dependent elements (complex stiffness tables, seed 001
 eq. 1-2) over their values in K and D.
+
+Every coordinate is in non-rotating axes (those of the operating instant, also for the modal
+coordinates of a spinning flexible body: modelkit/linear/spin.py), so the frequencies of the
+model are those seen from the ground (`frequency_frame`). `spinning` lists the bodies that spin
+at the operating point, with the generator of their rotation about the spin axis (whirl
+directions) and whether the model of the body is time invariant (axisymmetric about the axis).
 """
 
 from __future__ import annotations
@@ -38,6 +44,21 @@ class FrequencyDependent(Protocol):
 
     def dynamic_stiffness_change(self, omega: float) -> np.ndarray:
         """(n, n) complex change of S(omega) over the element's share of K + i omega D."""
+
+
+@dataclass(frozen=True)
+class SpinningBody:
+    """A body that spins at the operating point (modelkit/linear/spin.py)."""
+
+    body: str  # body path
+    speed: float  # rad/s about `axis`
+    axis: tuple[float, float, float]  # unit spin axis, global, at the operating instant
+    # (n, n): the change of the coordinates per radian when the body's motion is turned about its
+    # spin axis (non-zero on the body's rows and columns only)
+    generator: np.ndarray
+    # the body turns into itself about the axis (axisymmetric): its linear model holds at every
+    # instant, not only at the operating one
+    axisymmetric: bool
 
 
 class FrequencyDependentOutput(Protocol):
@@ -73,6 +94,10 @@ class LinearSystem:
     frequency_dependent: tuple[FrequencyDependent, ...] = ()
     operating_point: str = "static"
     frequency_dependent_outputs: tuple[FrequencyDependentOutput, ...] = ()
+    spinning: tuple[SpinningBody, ...] = ()  # fastest first
+
+    # the frame of the frequencies (and whirl directions): non-rotating coordinates (module docstring)
+    frequency_frame = "inertial"
 
     @property
     def n(self) -> int:

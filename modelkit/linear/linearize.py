@@ -9,17 +9,26 @@ in non-rotating axes as in rotordynamics (Genta, Dynamics of Rotating Systems, c
 With R = R0(t) exp(P(t) theta), P = R0(t)^T R0(t_op), the body-frame angular velocity is
 omega = omega0 + P theta' to first order, so at the operating instant
 
-    d(omega)/dt = omega0' + theta'' - omega0 x theta'
+    d(omega)/dt = omega0' + theta'' - omega0 x theta'.
 
-and the Newton-Euler rows M u' = Q become M x'' + (D_u - M S) x' + K x = ...: the kinematic
-term is folded exactly into D (S = skew(omega0) on each body's rotation columns), and
-`LinearSystem.state_space` and `dynamic_stiffness` need no extra term. This makes the model time
-invariant for bodies that spin about an axis of rotational symmetry (the usual rotor); for others
-it is the model of the operating instant. So it is for a *flexible* body that spins: its modal
-coordinates live in its own (turning) axes while its frame increments do not, which couples them
-through R0(t); at rest, and for flexible bodies that do not spin (a gear housing), the model is
-exact. Cyclic angles (a shaft free to turn) give zero columns of K: rigid-body, zero-frequency
-modes.
+The modal coordinates q of a flexible body live in its floating frame, which turns with the
+spin; they are replaced by those of the deformation in the same frozen axes,
+q = exp(-Omega t L) q~ (modelkit/linear/spin.py: L turns the mode shapes about the spin axis),
+so that with T = Omega L on the modal columns of the spinning flexible bodies
+q' = q~' - T q~ and q'' = q~'' - 2 T q~' + T^2 q~ at the operating instant. The Newton-Euler and
+modal rows M u' = Q then read, with S = skew(omega0) on each body's rotation columns,
+
+    M x'' + (D_u - M S - 2 M T) x' + (K - D_u T + M T^2) x + G z = B f,   z' = (E - F T) x + F x' + H z
+
+(the kinematic terms folded exactly into D and K; element force outputs C_x - C_v T), and
+`LinearSystem.state_space` and `dynamic_stiffness` need no extra term. The model is time
+invariant, and its frequencies are those seen from the ground, for bodies that spin about an
+axis of rotational symmetry (rigid rotors, Timoshenko shafts with their disks: the whirl of the
+FFRF rotor of tests/test_rotor.py meets ROSS to 1e-5, tests/test_spin.py) with their elements
+on the axis; for other spinning bodies it is the model of the operating instant
+(`SpinningBody.axisymmetric` is False). Bodies at rest, and flexible bodies that do not spin (a
+gear housing), are exact. Cyclic angles (a shaft free to turn) give zero columns of K:
+rigid-body, zero-frequency modes.
 
     K = -dQ/dx, D_u = -dQ/du (with the gyroscopic terms of -omega x J omega), G = -dQ/dz,
     E = dz'/dx, F = dz'/du, H = dz'/dz, M the mass matrix of the time integration.
@@ -35,10 +44,12 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from modelkit.flex.invariants import skew
 from modelkit.linear.channels import element_index, input_matrix, output_matrices
 from modelkit.linear.linear_system import LinearSystem
 from modelkit.linear.operating_point import OperatingPoint
 from modelkit.linear.probe import KernelProbe
+from modelkit.linear.spin import modal_turn_rate, spinning_bodies
 from modelkit.mbs.assembly import KERNEL_GROUPS, Assembly
 from modelkit.mbs.forces import ABSENT, Model
 from modelkit.mbs.system import AnalysisInput, AnalysisOutput
@@ -58,10 +69,6 @@ def coordinate_names(assembly: Assembly) -> tuple[str, ...]:
     return tuple(names + modal)
 
 
-def _skew(w: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-
-
 def _mass_matrix(kernel: KernelProbe) -> np.ndarray:
     kernel.at_position(kernel.x0)
     p = kernel.point
@@ -75,7 +82,7 @@ def _spin_matrix(point: OperatingPoint, n: int) -> np.ndarray:
     """S with d(u)/dt = x'' - S x' (skew(omega0) on each body's rotation columns)."""
     s = np.zeros((n, n))
     for b in range(point.pos.shape[0]):
-        s[6 * b + 3:6 * b + 6, 6 * b + 3:6 * b + 6] = _skew(point.u[6 * b + 3:6 * b + 6])
+        s[6 * b + 3:6 * b + 6, 6 * b + 3:6 * b + 6] = skew(point.u[6 * b + 3:6 * b + 6])
     return s
 
 
@@ -86,15 +93,20 @@ def linearize(assembly: Assembly, point: OperatingPoint, inputs: Sequence[Analys
     n = kernel.n
     jx, jv = kernel.jacobians()
     mass = _mass_matrix(kernel)
-    damping = -jv[:n, :n] - mass @ _spin_matrix(point, n)
+    spinning = spinning_bodies(assembly, point)
+    turn = modal_turn_rate(spinning, 6 * assembly.n_bodies, n)
+    damping_u = -jv[:n, :n]
     cx, cv, ca, cz = output_matrices(kernel, outputs)
+    element_rows = [k for k, o in enumerate(outputs) if o.element is not None]
+    cx[element_rows] -= cv[element_rows] @ turn  # marker outputs are of the positions alone
     return LinearSystem(
-        coordinates=coordinate_names(assembly), states=assembly.state_names(), mass=mass, damping=damping,
-        stiffness=-jx[:n, :n], state_coupling=-jx[:n, n:], state_from_position=jx[n:, :n],
-        state_from_velocity=jv[n:, :n], state_rates=jx[n:, n:],
+        coordinates=coordinate_names(assembly), states=assembly.state_names(), mass=mass,
+        damping=damping_u - mass @ (_spin_matrix(point, n) + 2.0 * turn),
+        stiffness=-jx[:n, :n] - damping_u @ turn + mass @ turn @ turn, state_coupling=-jx[:n, n:],
+        state_from_position=jx[n:, :n] - jv[n:, :n] @ turn, state_from_velocity=jv[n:, :n], state_rates=jx[n:, n:],
         inputs=tuple(i.name for i in inputs), input_matrix=input_matrix(kernel, inputs),
         outputs=tuple(o.name for o in outputs), output_position=cx, output_velocity=cv, output_acceleration=ca,
-        output_state=cz, operating_point=point.label)
+        output_state=cz, operating_point=point.label, spinning=spinning)
 
 
 def without_element(model: Model, row: int) -> Model:

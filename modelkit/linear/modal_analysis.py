@@ -1,6 +1,7 @@
 """One modal analysis of a linear system: complex modes (frequencies, damping ratios, shapes incl.
-element states), real modes, and the energy distribution of the complex modes, numbered from 1 in
-ascending natural frequency."""
+element states), real modes, the energy distribution of the complex modes and the whirl direction
+of the fastest spinning body in them, numbered from 1 in ascending natural frequency. The
+frequencies are those seen from the ground (LinearSystem.frequency_frame)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ import numpy as np
 from modelkit.linear.linear_system import LinearSystem
 from modelkit.linear.modal import ComplexModes, complex_modes, real_modes
 from modelkit.linear.modal_energy import EnergyDistribution, energy_distribution
+from modelkit.linear.spin import whirl_directions
 
 
 @dataclass(frozen=True)
@@ -21,6 +23,7 @@ class ModalAnalysis:
     real_frequencies_hz: np.ndarray  # (k_r,) undamped, rigid-body modes at 0 Hz
     real_shapes: np.ndarray  # (n, k_r) mass-normalised
     energy: EnergyDistribution  # of the complex modes' displacement shapes
+    whirl: np.ndarray  # (k,) int of the complex modes: +1 forward, -1 backward, 0 none (modelkit.linear.spin)
 
     @property
     def numbers(self) -> np.ndarray:
@@ -41,17 +44,21 @@ class ModeRow:
     dominant_body: str  # by mean kinetic and potential energy share
     dominant_coordinate: str
     share: float  # that coordinate's mean energy share (1)
+    whirl: int  # +1 forward, -1 backward, 0 no whirl of the fastest spinning body
 
 
 def modal_analysis(system: LinearSystem, fmax_hz: float) -> ModalAnalysis:
-    """Complex and real modes up to fmax_hz and the energy distribution of the complex modes."""
+    """Complex and real modes up to fmax_hz, the energy distribution and the whirl directions of
+    the complex modes."""
     modes = complex_modes(system, fmax_hz)
     frequencies, shapes = real_modes(system, fmax_hz)
-    return ModalAnalysis(system, fmax_hz, modes, frequencies, shapes, energy_distribution(system, modes.shapes))
+    return ModalAnalysis(system, fmax_hz, modes, frequencies, shapes, energy_distribution(system, modes.shapes),
+                         whirl_directions(system, modes.shapes))
 
 
 def mode_table(analysis: ModalAnalysis) -> list[ModeRow]:
-    """A row per complex mode: number, frequency, damping ratio, dominant body and coordinate."""
+    """A row per complex mode: number, frequency, damping ratio, dominant body and coordinate,
+    whirl direction."""
     return [ModeRow(int(number), float(analysis.modes.natural_frequencies_hz[k]),
-                    float(analysis.modes.damping_ratios[k]), *analysis.energy.dominant(k))
+                    float(analysis.modes.damping_ratios[k]), *analysis.energy.dominant(k), int(analysis.whirl[k]))
             for k, number in enumerate(analysis.numbers)]

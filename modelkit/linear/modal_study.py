@@ -13,7 +13,7 @@ import numpy as np
 from modelkit.kit.analysis import parse_at
 from modelkit.kit.errors import KitError, Where
 from modelkit.kit.units import to_si
-from modelkit.linear.campbell import CampbellData, Spinning, campbell, write_campbell_plot
+from modelkit.linear.campbell import CampbellData, campbell, write_campbell_plot
 from modelkit.linear.linear_system import LinearSystem
 from modelkit.linear.channels import marker_displacements
 from modelkit.linear.linearize import element_stiffness, linearize
@@ -27,8 +27,6 @@ from modelkit.linear.sensitivity import frequency_sensitivities
 from modelkit.mbs.assembly import Assembly
 from modelkit.mbs.system import System
 
-# a body spins when its angular velocity exceeds this (rad/s) at the operating point
-SPINNING_RAD_S = 1e-6
 ORDERS = (1.0, 2.0)  # order lines of the Campbell diagram (1x: unbalance, 2x)
 
 
@@ -70,16 +68,9 @@ def matching_markers(assembly: Assembly, globs: Sequence[str]) -> list[str]:
     return found
 
 
-def _linear(system: System, result_file: Path | None) -> tuple[LinearSystem, Spinning, Assembly, OperatingPoint]:
+def _linear(system: System, result_file: Path | None) -> tuple[LinearSystem, Assembly, OperatingPoint]:
     assembly, point = operating_point(system, result_file)
-    spinning = None
-    if assembly.n_bodies:
-        omega = point.u[:6 * assembly.n_bodies].reshape(-1, 6)[:, 3:]
-        body = int(np.argmax(np.linalg.norm(omega, axis=1)))
-        axis = int(np.argmax(np.abs(omega[body])))
-        if abs(omega[body, axis]) > SPINNING_RAD_S:
-            spinning = (assembly.body_paths[body], ("" if omega[body, axis] > 0 else "-") + "xyz"[axis])
-    return linearize(assembly, point), spinning, assembly, point
+    return linearize(assembly, point), assembly, point
 
 
 def matching_elements(assembly: Assembly, globs: Sequence[str]) -> list[str]:
@@ -122,7 +113,7 @@ def modal_study(system: System, output: Path, fmax_hz: float | None = None, coup
     fmax = fmax_hz if fmax_hz is not None else (settings.modes_fmax or settings.fmax)
     if fmax <= 0:
         raise KitError(f"--fmax must be positive, not {fmax:g} Hz")
-    linear, _, assembly, point = _linear(system, result_file)
+    linear, assembly, point = _linear(system, result_file)
     analysis = modal_analysis(linear, fmax)
     names = matching_markers(assembly, markers)
     marker_rows = MarkerRows(tuple(f"{m}.{axis}" for m in names for axis in "xyz"),
@@ -143,9 +134,9 @@ def modal_study(system: System, output: Path, fmax_hz: float | None = None, coup
             raise KitError(f"--coupling: body '{body}' dominates none of the modes below {fmax:g} Hz")
     tracked = None
     if settings.campbell_speeds:
-        def at_speed(speed: float) -> tuple[LinearSystem, Spinning]:
+        def at_speed(speed: float) -> LinearSystem:
             moved = replace(settings, at="speed", at_value=speed, at_unit=settings.campbell_unit or "rad/s")
-            return _linear(replace(system, analysis=moved), None)[:2]
+            return _linear(replace(system, analysis=moved), None)[0]
 
         tracked = campbell(at_speed, settings.campbell_speeds, fmax, settings.campbell_unit or "rad/s")
     write_modes(output, analysis, {"scenario": system.scenario, "model": system.model, "loadcase": system.loadcase,

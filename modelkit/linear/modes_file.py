@@ -70,6 +70,10 @@ def write_modes(path: Path, analysis: ModalAnalysis, attributes: dict[str, Any],
         g.attrs["operating_point"] = system.operating_point
         g.attrs["fmax_hz"] = analysis.fmax_hz
         g.attrs["rigid_body_modes"] = analysis.rigid_body_modes
+        g.attrs["frequency_frame"] = system.frequency_frame
+        g.attrs["spinning_body"] = system.spinning[0].body if system.spinning else ""
+        g.attrs["spin_speed"] = system.spinning[0].speed if system.spinning else 0.0
+        g.attrs["axisymmetric"] = all(s.axisymmetric for s in system.spinning)
         _names(g, "coordinates", system.coordinates, "rows of the shapes: <body>.x|y|z (m, COM, global), "
                ".rx|ry|rz (rad, body frame), .q<k> (modal coordinate)")
         _names(g, "states", system.states, "rows of the element-state shapes")
@@ -77,6 +81,7 @@ def write_modes(path: Path, analysis: ModalAnalysis, attributes: dict[str, Any],
         _dataset(g, "frequencies", modes.natural_frequencies_hz, "Hz", "natural frequency |lambda| / 2 pi")
         _dataset(g, "damped_frequencies", modes.damped_frequencies_hz, "Hz", "Im(lambda) / 2 pi")
         _dataset(g, "damping_ratio", modes.damping_ratios, "1", "-Re(lambda) / |lambda|")
+        _dataset(g, "whirl", analysis.whirl, "1", "whirl of the spinning body: +1 forward, -1 backward, 0 none")
         _dataset(g, "eigenvalue", modes.eigenvalues, "1/s", "lambda of the state matrix (complex)")
         _dataset(g, "complex_shapes", modes.shapes, "m, rad, 1", "(n, k) displacement part, largest component 1")
         _dataset(g, "state_shapes", modes.state_shapes, "", "(m, k) element-state part, same scaling")
