@@ -66,12 +66,13 @@ AXIAL_K = 1e6  # N/m per bearing: holds the axial rigid-body motion (ROSS: kzz =
 CUTOFF_HZ = 1000.0  # fixed-interface modes kept: 6 at 903 Hz; checked frequencies <= 50 Hz
 
 
-def rotor_shaft() -> Shaft:
-    """The FE model: 6 elements of 0.25 m (ROSS's mesh), disks as point masses at nodes 3 and 5."""
+def rotor_shaft(disk0_iy_factor: float = 1.0) -> Shaft:
+    """The FE model: 6 elements of 0.25 m (ROSS's mesh), disks as point masses at nodes 3 and 5
+    (the first disk's diametral inertia about y scaled by disk0_iy_factor: 1, axisymmetric)."""
     return build_shaft(ShaftSpec(
         [Segment(LENGTH, DIAMETER, 0.0, N_ELEMENTS)], STEEL,
-        point_masses=[PointMass(x, DISK_MASS, ix=DISK_IP, iy=DISK_ID, iz=DISK_ID, name=name)
-                      for name, x in DISKS.items()],
+        point_masses=[PointMass(x, DISK_MASS, ix=DISK_IP, iy=DISK_ID * (disk0_iy_factor if name == "disk0" else 1.0),
+                                iz=DISK_ID, name=name) for name, x in DISKS.items()],
         named_nodes=dict(BEARINGS),
         description="ROSS rotor_example with isotropic bearings"))
 

@@ -33,7 +33,7 @@ def spinning_disk(spin_rad_s: float):
     d[4, 5], d[5, 4] = i_p * spin_rad_s, -i_p * spin_rad_s
     system = matrix_system(m, d, k, tuple(f"rotor.{c}" for c in RIGID))
     x = np.array([1.0, 0.0, 0.0])
-    spinning = (SpinningBody("rotor", spin_rad_s, (1.0, 0.0, 0.0), rigid_body_generator(x, x), True),)
+    spinning = (SpinningBody("rotor", spin_rad_s, (1.0, 0.0, 0.0), 0.0, rigid_body_generator(x, x), True),)
     return replace(system, spinning=spinning if spin_rad_s > 0 else ()), (i_p, i_d, k_t)
 
 

@@ -4,7 +4,9 @@ the whirl direction of the fastest spinning body, and its diagram with order lin
 Tracking: the modes up to fmax at the first speed open the tracks; at each next speed the modes up
 to TRACKING_MARGIN * fmax are paired with the previous speed's by the largest summed MAC
 (modelkit.linear.mac.pair_modes), so a track follows its shape through crossings instead of its
-rank in frequency. A track whose mode is lost (MAC below the threshold) ends (NaN).
+rank in frequency. A track whose mode is lost (MAC below the threshold) ends (NaN). The shapes of
+a spinning body are compared in its initial axes (modelkit.linear.spin.in_initial_axes): at each
+speed the operating instant finds it turned by another angle.
 
 Frequencies are those seen from the ground (the linear models are in non-rotating coordinates,
 modelkit/linear/linearize.py) and the whirl directions those of modelkit.linear.spin.
@@ -21,7 +23,7 @@ import numpy as np
 from modelkit.linear.linear_system import LinearSystem
 from modelkit.linear.mac import mac_matrix, pair_modes
 from modelkit.linear.modal import complex_modes
-from modelkit.linear.spin import whirl_directions
+from modelkit.linear.spin import in_initial_axes, whirl_directions
 from modelkit.post.plots import Line, campbell_plot
 
 TRACKING_MARGIN = 1.5
@@ -50,22 +52,23 @@ def campbell(linearise_at: Callable[[float], LinearSystem], speeds: Sequence[flo
         system = linearise_at(float(speed))
         modes = complex_modes(system, fmax_hz if step == 0 else TRACKING_MARGIN * fmax_hz)
         whirl = whirl_directions(system, modes.shapes)
+        aligned = in_initial_axes(system, modes.shapes)
         if previous is None:
             order = np.arange(modes.count)
             frequencies = np.full((speeds.size, modes.count), np.nan)
             damping = np.full_like(frequencies, np.nan)
             directions = np.zeros(frequencies.shape, dtype=int)
-            shapes = modes.shapes
+            shapes = aligned
         else:
             order = np.full(previous.shape[1], -1)
-            for pair in pair_modes(mac_matrix(previous, modes.shapes), TRACKING_THRESHOLD):
+            for pair in pair_modes(mac_matrix(previous, aligned), TRACKING_THRESHOLD):
                 order[pair.first] = pair.second
             shapes = previous.copy()
         found = order >= 0
         frequencies[step, found] = modes.natural_frequencies_hz[order[found]]
         damping[step, found] = modes.damping_ratios[order[found]]
         directions[step, found] = whirl[order[found]]
-        shapes[:, found] = modes.shapes[:, order[found]]
+        shapes[:, found] = aligned[:, order[found]]
         previous = shapes
     return CampbellData(speeds, speed_unit, frequencies, damping, directions)
 

@@ -53,6 +53,7 @@ class SpinningBody:
     body: str  # body path
     speed: float  # rad/s about `axis`
     axis: tuple[float, float, float]  # unit spin axis, global, at the operating instant
+    angle: float  # rad the body has turned about the axis from its initial orientation to the operating instant
     # (n, n): the change of the coordinates per radian when the body's motion is turned about its
     # spin axis (non-zero on the body's rows and columns only)
     generator: np.ndarray

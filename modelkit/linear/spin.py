@@ -22,7 +22,7 @@ the fixed-frame model of an axisymmetric rotor, as ROSS's finite elements).
 Identification of L from the body's data (exact for an axisymmetric body): L is skew-symmetric
 in the mass metric and commutes with M_qq^-1 K_qq, so in the free modes V (V^T M_qq V = I) it is
 block-diagonal over groups of (nearly) equal frequency (pairs of bending modes; zero on single
-axial and torsional modes). Within a group it follows from the rows of Phi the body's data give:
+axial and torsional modes, which turn into themselves). Within a group it follows from the rows of Phi the body's data give:
 the translations and rotations of its marker nodes on the axis (G turns them as vectors), and
 the integrals ct = int rho phi dV and cr_c = int rho (x - c) x phi dV (turned as vectors too):
 A V_g X = (a x A) V_g by least squares, X made skew. The residual relative to |A V_g| tells whether the
@@ -79,8 +79,6 @@ def modal_generator(m_qq: np.ndarray, k_qq: np.ndarray, rows: np.ndarray, turned
             stop += 1
         group = slice(start, stop)
         start = stop
-        if stop - group.start == 1:
-            continue  # a single mode turns into itself: L = 0 on it
         a_g, b_g = rows @ v[:, group], turned @ v[:, group]
         solution, _, rank, _ = np.linalg.lstsq(a_g, b_g, rcond=1e-8)
         block = 0.5 * (solution - solution.T)
@@ -135,6 +133,14 @@ def rigid_body_generator(axis_global: np.ndarray, axis_body: np.ndarray) -> np.n
     return g
 
 
+def _spin_angle(initial: np.ndarray, now: np.ndarray, axis: np.ndarray) -> float:
+    """Angle (rad) about the body axis `axis` of the rotation from orientation `initial` to `now`."""
+    relative = _rotation(initial).T @ _rotation(now)
+    sine = 0.5 * axis @ np.array([relative[2, 1] - relative[1, 2], relative[0, 2] - relative[2, 0],
+                                  relative[1, 0] - relative[0, 1]])
+    return float(np.arctan2(sine, 0.5 * (np.trace(relative) - 1.0)))
+
+
 def spinning_bodies(assembly: Assembly, point: OperatingPoint) -> tuple[SpinningBody, ...]:
     """The bodies spinning at `point`, fastest first, with their generators G over the
     coordinates of modelkit.linear.linearize (module docstring)."""
@@ -162,7 +168,8 @@ def spinning_bodies(assembly: Assembly, point: OperatingPoint) -> tuple[Spinning
             g[q, q] = modal
         else:
             axisymmetric = _inertia_axisymmetric(np.asarray(bodies[path].inertia, dtype=float), axis)
-        found.append(SpinningBody(path, speed, tuple(float(c) for c in rot @ axis), g, axisymmetric))
+        angle = _spin_angle(assembly.quat0[b], point.quat[b], axis)
+        found.append(SpinningBody(path, speed, tuple(float(c) for c in rot @ axis), angle, g, axisymmetric))
     return tuple(sorted(found, key=lambda s: -s.speed))
 
 
@@ -179,6 +186,19 @@ def modal_turn_rate(spinning: tuple[SpinningBody, ...], n_rigid: int, n: int) ->
 def body_rows(system: LinearSystem, body: str) -> np.ndarray:
     """Indices of the coordinates of `body` (rigid-body and modal)."""
     return np.array([i for i, c in enumerate(system.coordinates) if coords.split(c)[0] == body], dtype=int)
+
+
+def in_initial_axes(system: LinearSystem, shapes: np.ndarray) -> np.ndarray:
+    """The shapes (n, k) with the rotation increments and modal coordinates of each spinning body,
+    which are in its axes of the operating instant, turned into its initial axes by
+    exp(angle G): comparable between operating points (the MAC over speed). The translations
+    are global already."""
+    out = shapes.astype(complex)
+    for spin in system.spinning:
+        turning = [i for i in body_rows(system, spin.body)
+                   if coords.split(system.coordinates[i])[1] not in coords.RIGID_KINDS[:3]]
+        out[turning] = scipy.linalg.expm(spin.angle * spin.generator[np.ix_(turning, turning)]) @ shapes[turning]
+    return out
 
 
 def whirl_directions(system: LinearSystem, shapes: np.ndarray) -> np.ndarray:

@@ -1,0 +1,151 @@
+"""Spinning flexible bodies through the product path (operating point `at: speed=`, linearize,
+modal analysis, Campbell over speed): inertial whirl frequencies and whirl directions of the FFRF
+rotor of tests/rotor_helpers.py against ROSS 2.3.0, and the rotation generator of its modes.
+
+Reference: ROSS 2.3.0 `run_modal(speed).wd` and `whirl_direction()` of ROSS's rotor_example with
+isotropic bearings, the script and the table in tests/test_rotor.py's docstring (ROSS_AT_REST,
+ROSS_AT_SPEED there; modelkit's own rotating-frame linearisation of that test meets them to 7e-6).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+from rotor_helpers import DISKS, flexible_rotor, rotor_body, rotor_shaft, rpm
+from test_rotor import ROSS_AT_REST, ROSS_AT_SPEED
+
+from modelkit.flex.body_file import write_flexible_body
+from modelkit.flex.invariants import skew
+from modelkit.linear.linearize import linearize
+from modelkit.linear.modal_analysis import modal_analysis
+from modelkit.linear.modal_study import modal_study
+from modelkit.linear.operating_point import operating_point, static_point
+from modelkit.linear.spin import spinning_bodies
+from modelkit.mbs.assembly import assemble
+from modelkit.mbs.system import Analysis
+
+FMAX_HZ = 60.0  # the first two lateral pairs (<= 314 rad/s = 50 Hz)
+AXIAL = 150.52  # rad/s: the axial mode on the 1e6 N/m axial bearing springs (no lateral motion; ROSS has none)
+SETTLE_S = 0.02  # no damping, no load: the rotor started at its spin stays in its steady state
+
+
+@pytest.fixture(scope="module")
+def rotor(tmp_path_factory):
+    """The FFRF rotor as a scenario would give it: its body file in a kit folder, an initial
+    spin of 1 rad/s about x that `at: speed=` scales."""
+    shaft = rotor_shaft()
+    body = rotor_body(shaft)
+    kit = tmp_path_factory.mktemp("rotor_kit")
+    write_flexible_body(kit / "rotor.h5", body)
+    return shaft, body, replace(flexible_rotor(shaft, body, 1.0), kit_root=str(kit))
+
+
+def _at_speed(system, speed_rpm: float):
+    analysis = Analysis(type="modal", at="speed", at_value=rpm(speed_rpm), at_unit="rad/s", settle=SETTLE_S)
+    assembly, point = operating_point(replace(system, analysis=analysis))
+    return linearize(assembly, point)
+
+
+def _lateral(omega: np.ndarray, whirl: np.ndarray, direction: int) -> np.ndarray:
+    return np.sort(omega[(whirl == direction) & (omega > 1.0) & (np.abs(omega - AXIAL) > 1.0)])
+
+
+def test_at_rest_the_pairs_of_ross(rotor) -> None:
+    _, _, system = rotor
+    linear = _at_speed(system, 0.0)
+    analysis = modal_analysis(linear, FMAX_HZ)
+    omega = 2 * np.pi * analysis.modes.natural_frequencies_hz
+    assert linear.spinning == () and np.all(analysis.whirl == 0)
+    np.testing.assert_allclose(_lateral(omega, analysis.whirl, 0), ROSS_AT_REST, rtol=2e-5)
+
+
+@pytest.mark.parametrize("speed_rpm", sorted(ROSS_AT_SPEED))
+def test_whirl_at_speed_through_the_product_path_agrees_with_ross(rotor, speed_rpm: float) -> None:
+    # operating point at: speed= (the initial spin scaled, settled by the time integration, the
+    # shaft turned by 4 to 10 rad at the operating instant), linearize, complex modes
+    _, _, system = rotor
+    linear = _at_speed(system, speed_rpm)
+    assert linear.frequency_frame == "inertial"
+    (spin,) = linear.spinning
+    assert spin.body == "shaft" and spin.axisymmetric
+    assert spin.speed == pytest.approx(rpm(speed_rpm), rel=1e-9)
+    np.testing.assert_allclose(spin.axis, [1.0, 0.0, 0.0], atol=1e-9)
+    analysis = modal_analysis(linear, FMAX_HZ)
+    omega = 2 * np.pi * analysis.modes.natural_frequencies_hz
+    (first_b, first_f), (second_b, second_f) = ROSS_AT_SPEED[speed_rpm]
+    # each ROSS frequency with ROSS's whirl direction; modelkit's modal truncation: 7e-6
+    np.testing.assert_allclose(_lateral(omega, analysis.whirl, -1), [first_b, second_b], rtol=2e-5)
+    np.testing.assert_allclose(_lateral(omega, analysis.whirl, +1), [first_f, second_f], rtol=2e-5)
+    # the axial mode and the free spin do not whirl
+    assert np.all(analysis.whirl[(omega < 1.0) | (np.abs(omega - AXIAL) < 1.0)] == 0)
+    # the split (forward - backward) of the first pair, 0.911 rad/s at 2000 rpm, to 1e-3
+    forward, backward = _lateral(omega, analysis.whirl, +1), _lateral(omega, analysis.whirl, -1)
+    assert forward[0] - backward[0] == pytest.approx(first_f - first_b, rel=1e-3)
+
+
+def test_campbell_over_speed_tracks_the_ross_whirls(rotor, tmp_path: Path) -> None:
+    # `analysis: campbell: speeds` through the modal study: an operating point at each speed,
+    # the modes tracked by MAC from speed to speed, the whirl directions, the file and the PNG
+    _, _, system = rotor
+    speeds_rpm = (0.0, 2000.0, 5000.0)
+    analysis = Analysis(type="modal", at="speed", at_value=0.0, at_unit="rad/s", settle=SETTLE_S,
+                        campbell_speeds=tuple(rpm(s) for s in speeds_rpm), campbell_unit="rad/s")
+    study = modal_study(replace(system, analysis=analysis), tmp_path / "rotor.modes.h5", fmax_hz=FMAX_HZ)
+    data = study.campbell
+    assert (tmp_path / "rotor.modes.campbell.png").stat().st_size > 5000
+    omega = 2 * np.pi * data.frequencies_hz
+    lateral = [k for k in range(omega.shape[1]) if np.all(omega[:, k] > 1.0) and abs(omega[0, k] - AXIAL) > 1.0]
+    assert len(lateral) == 4
+    np.testing.assert_allclose(np.sort(omega[0, lateral]), ROSS_AT_REST, rtol=2e-5)
+    for row, speed in enumerate(speeds_rpm[1:], start=1):
+        (first_b, first_f), (second_b, second_f) = ROSS_AT_SPEED[speed]
+        for k in lateral:
+            expected = {-1: (first_b, second_b), 1: (first_f, second_f)}[int(data.whirl[row, k])]
+            assert min(abs(omega[row, k] - e) / e for e in expected) < 2e-5, (speed, omega[row, k])
+        assert sorted(data.whirl[row, lateral]) == [-1, -1, 1, 1]
+    # each track keeps its shape from 2000 to 5000 rpm: its direction, and its frequency moves
+    # the way ROSS's does (backward down, forward up)
+    for k in lateral:
+        assert data.whirl[1, k] == data.whirl[2, k]
+        assert np.sign(omega[2, k] - omega[1, k]) == data.whirl[1, k]
+    with h5py.File(tmp_path / "rotor.modes.h5") as f:
+        np.testing.assert_array_equal(f["modes/campbell/whirl"][:], data.whirl)
+        assert f["modes"].attrs["frequency_frame"] == "inertial"
+
+
+def test_the_generator_turns_the_mode_shapes(rotor) -> None:
+    # L is identified from the bearing nodes (the marker nodes) alone; turned about the shaft
+    # axis, the shapes of the disk nodes, which it never saw, must turn as vectors: phi L = a x phi
+    # (the rotor is axisymmetric: Genta, sec. 5.2). L is skew in the mass metric and keeps the
+    # modal stiffness (a turned mode is a mode of the same frequency).
+    shaft, body, system = rotor
+    assembly = assemble(flexible_rotor(shaft, body, 300.0), load_flexible=lambda s, b: body)
+    (spin,) = spinning_bodies(assembly, static_point(assembly))
+    modal = spin.generator[6:, 6:]
+    a = skew(np.array([1.0, 0.0, 0.0]))
+    for name in DISKS:
+        phi = body.phi[body.node_index(shaft.node(name))]
+        np.testing.assert_allclose(phi[:3] @ modal, a @ phi[:3], atol=1e-9 * np.abs(phi).max())
+        np.testing.assert_allclose(phi[3:] @ modal, a @ phi[3:], atol=1e-9 * np.abs(phi).max())
+    np.testing.assert_allclose(body.m_qq @ modal, -(body.m_qq @ modal).T, atol=1e-12)
+    np.testing.assert_allclose(body.k_qq @ modal, -(body.k_qq @ modal).T, atol=1e-9 * np.abs(body.k_qq).max())
+
+
+def test_a_disk_of_unequal_diametral_inertias_is_not_axisymmetric() -> None:
+    # one disk with I_y = 1.3 I_z: the bending pairs split and the body does not turn into itself
+    # about its axis, so its model is that of the operating instant (flagged)
+    shaft = rotor_shaft(disk0_iy_factor=1.3)
+    body = rotor_body(shaft)
+    assembly = assemble(flexible_rotor(shaft, body, 300.0), load_flexible=lambda s, b: body)
+    (spin,) = spinning_bodies(assembly, static_point(assembly))
+    assert not spin.axisymmetric
+    # the same rotor with equal inertias is
+    shaft = rotor_shaft()
+    body = rotor_body(shaft)
+    assembly = assemble(flexible_rotor(shaft, body, 300.0), load_flexible=lambda s, b: body)
+    assert spinning_bodies(assembly, static_point(assembly))[0].axisymmetric
