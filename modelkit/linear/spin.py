@@ -2,7 +2,10 @@
 axis, and the whirl direction of a mode.
 
 A body spins when its angular velocity w0 (body frame) at the operating point exceeds
-SPINNING_RAD_S; its spin axis is a = w0 / |w0| through its centre of mass c. Turning the body's
+SPINNING_RAD_S. Its spin axis a passes through its centre of mass c along the principal axis of
+inertia (about c) that carries the largest part of w0 (the projection of w0 on that eigenspace:
+the symmetry axis of a rotor, even when a little nutation of the settled state tilts w0), and
+its speed is Omega = a . w0. Turning the body's
 displacement field u(x) about that axis by a small angle phi changes it by phi G u with
 
     G u = a x u(x) - (grad u) (a x (x - c))
@@ -26,7 +29,9 @@ axial and torsional modes, which turn into themselves). Within a group it follow
 the translations and rotations of its marker nodes on the axis (G turns them as vectors), and
 the integrals ct = int rho phi dV and cr_c = int rho (x - c) x phi dV (turned as vectors too):
 A V_g X = (a x A) V_g by least squares, X made skew. The residual relative to |A V_g| tells whether the
-body is axisymmetric (AXISYMMETRIC); a group the rows do not determine is left at zero.
+body is axisymmetric (AXISYMMETRIC; so must its inertia be about a). A body that is not, or whose
+groups the rows do not determine, keeps its modal coordinates in its own turning axes (L = 0):
+its model is that of the operating instant.
 
 Whirl direction: for a mode shape v and the body's rows, Im(v^H M G v) is (up to the factor
 omega / 2) the mean angular momentum about a of the mode's motion; its sign against the spin is
@@ -99,14 +104,35 @@ def _inertia_axisymmetric(inertia_c: np.ndarray, axis: np.ndarray) -> bool:
                 and np.linalg.norm(transverse - equal) <= AXISYMMETRIC * scale)
 
 
-def _flexible_generator(assembly: Assembly, f: int, axis: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
-    """(centre of mass relative to the frame origin, L, axisymmetric) of flexible body f."""
+def spin_axis(inertia_c: np.ndarray, w0: np.ndarray) -> np.ndarray:
+    """The unit spin axis (body frame) of a body with inertia `inertia_c` about its centre of mass
+    turning at w0 (module docstring)."""
+    moments, axes = np.linalg.eigh(0.5 * (inertia_c + inertia_c.T))
+    scale = max(float(np.abs(moments).max()), 1e-300)
+    best = np.zeros(3)
+    for moment in moments:
+        space = axes[:, np.abs(moments - moment) <= AXISYMMETRIC * scale]
+        part = space @ (space.T @ w0)
+        if np.linalg.norm(part) > np.linalg.norm(best):
+            best = part
+    return best / np.linalg.norm(best)
+
+
+def _flexible_com(assembly: Assembly, f: int) -> tuple[np.ndarray, np.ndarray]:
+    """Centre of mass (relative to the frame origin) and inertia about it of flexible body f."""
+    flex = assembly.flexible
+    mass = float(flex.mass[f])
+    com = flex.first_moment[f] / mass
+    return com, flex.inertia[f] - mass * (com @ com * np.eye(3) - np.outer(com, com))
+
+
+def _flexible_generator(assembly: Assembly, f: int, axis: np.ndarray) -> tuple[np.ndarray, bool]:
+    """(L, the rows determine it exactly) of flexible body f."""
     flex = assembly.flexible
     n, mo, qo = int(flex.n[f]), int(flex.mo[f]), int(flex.qo[f])
     m_qq = flex.m_qq[mo:mo + n * n].reshape(n, n)
     k_qq = flex.k_qq[mo:mo + n * n].reshape(n, n)
-    mass = float(flex.mass[f])
-    com = flex.first_moment[f] / mass
+    com = _flexible_com(assembly, f)[0]
     ct = flex.ct[:, qo:qo + n]
     cr_com = flex.cr[:, qo:qo + n] - skew(com) @ ct  # int rho (x - c) x phi dV
     rows = [ct, cr_com]
@@ -119,9 +145,7 @@ def _flexible_generator(assembly: Assembly, f: int, axis: np.ndarray) -> tuple[n
         if flex.node_rotates[j]:
             rows.append(phi[3:])
     a = skew(axis)
-    generator, exact = modal_generator(m_qq, k_qq, np.vstack(rows), np.vstack([a @ r for r in rows]))
-    inertia_c = flex.inertia[f] - mass * (com @ com * np.eye(3) - np.outer(com, com))
-    return com, generator, exact and _inertia_axisymmetric(inertia_c, axis)
+    return modal_generator(m_qq, k_qq, np.vstack(rows), np.vstack([a @ r for r in rows]))
 
 
 def rigid_body_generator(axis_global: np.ndarray, axis_body: np.ndarray) -> np.ndarray:
@@ -152,24 +176,29 @@ def spinning_bodies(assembly: Assembly, point: OperatingPoint) -> tuple[Spinning
     found = []
     for b, path in enumerate(assembly.body_paths):
         w0 = point.u[6 * b + 3:6 * b + 6]
-        speed = float(np.linalg.norm(w0))
-        if speed <= SPINNING_RAD_S:
+        if np.linalg.norm(w0) <= SPINNING_RAD_S:
             continue
-        axis = w0 / speed
+        if b in flexible:
+            com, inertia_c = _flexible_com(assembly, flexible[b])
+        else:
+            com, inertia_c = np.zeros(3), np.asarray(bodies[path].inertia, dtype=float)
+        axis = spin_axis(inertia_c, w0)
+        axisymmetric = _inertia_axisymmetric(inertia_c, axis)
         rot = _rotation(point.quat[b])
         g = np.zeros((n, n))
         t, r = slice(6 * b, 6 * b + 3), slice(6 * b + 3, 6 * b + 6)
         g[6 * b:6 * b + 6, 6 * b:6 * b + 6] = rigid_body_generator(rot @ axis, axis)
         if b in flexible:
             f = flexible[b]
-            com, modal, axisymmetric = _flexible_generator(assembly, f, axis)
             g[t, r] = -rot @ skew(np.cross(axis, com))
             q = slice(6 * nb + int(flex.qo[f]), 6 * nb + int(flex.qo[f]) + int(flex.n[f]))
-            g[q, q] = modal
-        else:
-            axisymmetric = _inertia_axisymmetric(np.asarray(bodies[path].inertia, dtype=float), axis)
+            modal, exact = _flexible_generator(assembly, f, axis)
+            axisymmetric = axisymmetric and exact
+            if axisymmetric:  # else its modal coordinates stay in its own axes: the model of the instant
+                g[q, q] = modal
         angle = _spin_angle(assembly.quat0[b], point.quat[b], axis)
-        found.append(SpinningBody(path, speed, tuple(float(c) for c in rot @ axis), angle, g, axisymmetric))
+        found.append(SpinningBody(path, float(axis @ w0), tuple(float(c) for c in rot @ axis), angle, g,
+                                  axisymmetric))
     return tuple(sorted(found, key=lambda s: -s.speed))
 
 
