@@ -121,7 +121,7 @@ def test_campbell_over_speed_tracks_the_ross_whirls(rotor, tmp_path: Path) -> No
 def test_the_generator_turns_the_mode_shapes(rotor) -> None:
     # L is identified from the bearing nodes (the marker nodes) alone; turned about the shaft
     # axis, the shapes of the disk nodes, which it never saw, must turn as vectors: phi L = a x phi
-    # (the rotor is axisymmetric: Genta, sec. 5.2). L is skew in the mass metric and keeps the
+    # (the rotor is axisymmetric). L is skew in the mass metric and keeps the
     # modal stiffness (a turned mode is a mode of the same frequency).
     shaft, body, system = rotor
     assembly = assemble(flexible_rotor(shaft, body, 300.0), load_flexible=lambda s, b: body)

@@ -123,10 +123,12 @@ def without_element(model: Model, row: int) -> Model:
 
 
 def element_stiffness(assembly: Assembly, point: OperatingPoint, element_path: str) -> np.ndarray:
-    """The share (n, n) of one element in K (N/m, N/rad, N m/rad ...): K minus K without it. The
-    coupling of the element's own states (G, E, H) is not included."""
+    """The share (n, n) of one element in K (N/m, N/rad, N m/rad ...): K minus K without it, with
+    the term -D_e T of its damping on the non-rotating modal coordinates of spinning flexible
+    bodies (module docstring). The coupling of the element's own states (G, E, H) is not included."""
     e = element_index(assembly, element_path, "element stiffness")
     n = 6 * assembly.n_bodies + assembly.n_modal
-    full = KernelProbe(assembly, point).jacobians()[0][:n, :n]
-    without = KernelProbe(assembly, point, without_element(assembly.model, e)).jacobians()[0][:n, :n]
-    return -(full - without)
+    turn = modal_turn_rate(spinning_bodies(assembly, point), 6 * assembly.n_bodies, n)
+    full_x, full_v = KernelProbe(assembly, point).jacobians()
+    without_x, without_v = KernelProbe(assembly, point, without_element(assembly.model, e)).jacobians()
+    return -(full_x[:n, :n] - without_x[:n, :n]) + (full_v[:n, :n] - without_v[:n, :n]) @ turn

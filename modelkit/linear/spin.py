@@ -19,7 +19,7 @@ body is axisymmetric about a (the turned mode shapes are again mode shapes). The
 of a flexible body turns with the spin, so its modal coordinates do: q = exp(-Omega t L) q~ with
 q~ the deformation in the non-rotating axes of the operating instant. In q~ the equations of an
 axisymmetric body do not depend on time, like those of the frame increments in frozen axes, and
-linearize.py writes the model in them (Genta, Dynamics of Rotating Systems, 2005, sec. 5.2:
+linearize.py writes the model in them (Genta, Dynamics of Rotating Systems, 2005:
 the fixed-frame model of an axisymmetric rotor, as ROSS's finite elements).
 
 Identification of L from the body's data (exact for an axisymmetric body): L is skew-symmetric
