@@ -31,7 +31,8 @@ from modelkit.mbs.system import Analysis
 
 FMAX_HZ = 60.0  # the first two lateral pairs (<= 314 rad/s = 50 Hz)
 AXIAL = 150.52  # rad/s: the axial mode on the 1e6 N/m axial bearing springs (no lateral motion; ROSS has none)
-SETTLE_S = 0.02  # no damping, no load: the rotor started at its spin stays in its steady state
+SETTLE_S = 0.0215  # no damping, no load: the rotor started at its spin stays in its steady state; it has
+# turned by 4.50 rad at 2000 rpm and 11.26 rad at 5000 rpm (other angles: the Campbell tracking must align them)
 
 
 @pytest.fixture(scope="module")
