@@ -9,6 +9,7 @@ ROSS_AT_SPEED there; modelkit's own rotating-frame linearisation of that test me
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from pathlib import Path
 
@@ -150,3 +151,40 @@ def test_a_disk_of_unequal_diametral_inertias_is_not_axisymmetric() -> None:
     body = rotor_body(shaft)
     assembly = assemble(flexible_rotor(shaft, body, 300.0), load_flexible=lambda s, b: body)
     assert spinning_bodies(assembly, static_point(assembly))[0].axisymmetric
+
+
+def test_whirl_directions_of_a_rigid_rotor_whose_axis_is_the_global_y() -> None:
+    # A rigid rotor (m, Jt, Jp about its body z) on two isotropic bearings k at +s1 and -s2 from its
+    # centre of mass, its body z turned onto the global y (as the drive unit's shafts): the
+    # translations of the linear model are global, its rotation increments in the body axes. Its
+    # circular whirls at w solve, with the stiffness of the bearings k_tt = 2 k, k_tr = k (s1 - s2),
+    # k_rr = k (s1^2 + s2^2) (Lalanne & Ferraris, Rotordynamics Prediction in Engineering, 1998,
+    # ch. 2; Genta, Dynamics of Rotating Systems, 2005, ch. 4, the 4-DOF rigid rotor):
+    #     (k_tt - m w^2) (k_rr - Jt w^2 + sigma Jp Omega w) - k_tr^2 = 0,
+    # sigma = +1 for a forward whirl, -1 for a backward one (w > 0). With s1 != s2 translation and
+    # tilt couple, so all four whirls split with the speed and each has one direction.
+    from dynamics_helpers import body, bushing, diag, marker, system
+
+    m, jt, jp, k, s1, s2, spin = 12.0, 0.4, 0.25, 1.0e6, 0.3, 0.15, 900.0
+    turn = ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, -1.0, 0.0))  # body z -> global y
+    rotor = body("rotor", m, inertia=diag(jt, jt, jp), rotation=turn, angular_velocity=(0.0, spin, 0.0))
+    stiffness = (k, 1.7 * k, k, 0.0, 0.0, 0.0)  # global x, y (axial), z
+    s = system([rotor], [marker("g1", "ground", (0, s1, 0)), marker("g2", "ground", (0, -s2, 0)),
+                         marker("r1", "rotor", (0, 0, s1)), marker("r2", "rotor", (0, 0, -s2))],
+               [bushing("b1", "g1", "r1", stiffness), bushing("b2", "g2", "r2", stiffness)])
+    assembly = assemble(s)
+    linear = linearize(assembly, static_point(assembly))
+    (spun,) = linear.spinning
+    np.testing.assert_allclose(spun.axis, [0.0, 1.0, 0.0], atol=1e-12)
+    assert spun.speed == pytest.approx(spin, rel=1e-12) and spun.axisymmetric
+    analysis = modal_analysis(linear, 1000.0)
+    omega = 2 * np.pi * analysis.modes.natural_frequencies_hz
+    k_tt, k_tr, k_rr = 2 * k, k * (s1 - s2), k * (s1 ** 2 + s2 ** 2)
+    for sigma in (1, -1):
+        # (k_tt - m w^2)(k_rr - Jt w^2 + sigma Jp W w) - k_tr^2 as a polynomial in w
+        poly = np.polymul([-m, 0.0, k_tt], [-jt, sigma * jp * spin, k_rr]) - np.array([0, 0, 0, 0, k_tr ** 2])
+        roots = np.sort([r.real for r in np.roots(poly) if abs(r.imag) < 1e-9 * abs(r) and r.real > 0])
+        assert len(roots) == 2
+        np.testing.assert_allclose(np.sort(omega[analysis.whirl == sigma]), roots, rtol=1e-6)
+    # the axial mode sqrt(2 1.7 k / m) and the free spin have none
+    assert np.sort(omega[analysis.whirl == 0]) == pytest.approx([0.0, math.sqrt(3.4 * k / m)], rel=1e-6, abs=1e-9)
