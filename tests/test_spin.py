@@ -22,7 +22,7 @@ from test_rotor import ROSS_AT_REST, ROSS_AT_SPEED
 
 from modelkit.flex.body_file import write_flexible_body
 from modelkit.flex.invariants import skew
-from modelkit.linear.linearize import linearize
+from modelkit.linear.linearize import coordinate_names, linearize
 from modelkit.linear.modal_analysis import modal_analysis
 from modelkit.linear.modal_study import modal_study
 from modelkit.linear.operating_point import operating_point, static_point
@@ -188,3 +188,36 @@ def test_whirl_directions_of_a_rigid_rotor_whose_axis_is_the_global_y() -> None:
         np.testing.assert_allclose(np.sort(omega[analysis.whirl == sigma]), roots, rtol=1e-6)
     # the axial mode sqrt(2 1.7 k / m) and the free spin have none
     assert np.sort(omega[analysis.whirl == 0]) == pytest.approx([0.0, math.sqrt(3.4 * k / m)], rel=1e-6, abs=1e-9)
+
+
+def test_the_bundled_timoshenko_shafts_spin_as_axisymmetric_bodies() -> None:
+    # The drive unit's pinion and wheel shafts as Timoshenko beams (components/shaft/timoshenko:
+    # seat packages as rigid disks on the beam's nodes, Craig-Bampton), spinning about their beam
+    # axis (body x, the global y of the drive unit): each is found axisymmetric, so its modal
+    # coordinates are turned into non-rotating ones, and its mode generator turns the shapes of
+    # every stored node on the axis as vectors (Phi L = a x Phi) and is skew in the modal mass
+    from test_timoshenko_shaft import _body, _resolve
+
+    from modelkit.linear.operating_point import OperatingPoint
+
+    system = _resolve(["unit.*shaft=timoshenko"], [])
+    assembly = assemble(system)
+    u = np.zeros(6 * assembly.n_bodies + assembly.n_modal)
+    paths = ("unit.pinion_shaft.shaft", "unit.wheel_shaft.shaft")
+    for path, speed in zip(paths, (400.0, 120.0)):
+        u[6 * assembly.body_paths.index(path) + 3] = speed  # body x: the beam axis
+    point = OperatingPoint(0.0, assembly.pos0, assembly.quat0, np.zeros(assembly.n_modal), u, assembly.z0)
+    spinning = {s.body: s for s in spinning_bodies(assembly, point)}
+    assert sorted(spinning) == sorted(paths)
+    a = skew(np.array([1.0, 0.0, 0.0]))
+    for path in paths:
+        spin = spinning[path]
+        assert spin.axisymmetric
+        np.testing.assert_allclose(np.abs(spin.axis), [0.0, 1.0, 0.0], atol=1e-12)
+        _, body = _body(system, path)
+        rows = np.flatnonzero([c.startswith(path + ".q") for c in coordinate_names(assembly)])
+        modal = spin.generator[np.ix_(rows, rows)]
+        for phi in body.phi:
+            np.testing.assert_allclose(phi[:3] @ modal, a @ phi[:3], atol=1e-8 * np.abs(body.phi).max())
+            np.testing.assert_allclose(phi[3:] @ modal, a @ phi[3:], atol=1e-8 * np.abs(body.phi).max())
+        np.testing.assert_allclose(body.m_qq @ modal, -(body.m_qq @ modal).T, atol=1e-10)
