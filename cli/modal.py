@@ -49,8 +49,11 @@ def modal(
     rows = [[r.number, f"{r.frequency_hz:.4g}", f"{r.damping_ratio:.4f}", r.dominant_body,
              r.dominant_coordinate.rpartition(".")[2], f"{100 * r.share:.0f} %", *([whirl[r.whirl]] if spin else [])]
             for r in mode_table(a)]
-    spinning = (f"; frequencies seen from the ground, whirl of {spin.body} at {spin.speed * 30 / math.pi:.6g} rpm"
-                + ("" if spin.axisymmetric else " (not axisymmetric: the model of the operating instant)")) if spin else ""
+    spinning = ""
+    if spin:
+        spinning = f"; frequencies seen from the ground, whirl of {spin.body} at {spin.speed * 30 / math.pi:.6g} rpm"
+        if not spin.axisymmetric:
+            spinning += " (not axisymmetric: the model of the operating instant)"
     views.console.print(views.table(
         escape(f"{system.scenario} at {a.system.operating_point}: {a.modes.count} modes up to {a.fmax_hz:g} Hz "
                f"({a.rigid_body_modes} rigid-body), {a.system.n} coordinates, {a.system.m} element states{spinning}"),

@@ -5,8 +5,8 @@ A body spins when its angular velocity w0 (body frame) at the operating point ex
 SPINNING_RAD_S. Its spin axis a passes through its centre of mass c along the principal axis of
 inertia (about c) that carries the largest part of w0 (the projection of w0 on that eigenspace:
 the symmetry axis of a rotor, even when a little nutation of the settled state tilts w0), and
-its speed is Omega = a . w0. Turning the body's
-displacement field u(x) about that axis by a small angle phi changes it by phi G u with
+its speed is Omega = a . w0. Turning the body's displacement field u(x) about that axis by a
+small angle phi changes it by phi G u with
 
     G u = a x u(x) - (grad u) (a x (x - c))
 
@@ -25,13 +25,14 @@ the fixed-frame model of an axisymmetric rotor, as ROSS's finite elements).
 Identification of L from the body's data (exact for an axisymmetric body): L is skew-symmetric
 in the mass metric and commutes with M_qq^-1 K_qq, so in the free modes V (V^T M_qq V = I) it is
 block-diagonal over groups of (nearly) equal frequency (pairs of bending modes; zero on single
-axial and torsional modes, which turn into themselves). Within a group it follows from the rows of Phi the body's data give:
-the translations and rotations of its marker nodes on the axis (G turns them as vectors), and
-the integrals ct = int rho phi dV and cr_c = int rho (x - c) x phi dV (turned as vectors too):
-A V_g X = (a x A) V_g by least squares, X made skew. The residual relative to |A V_g| tells whether the
-body is axisymmetric (AXISYMMETRIC; so must its inertia be about a). A body that is not, or whose
-groups the rows do not determine, keeps its modal coordinates in its own turning axes (L = 0):
-its model is that of the operating instant.
+axial and torsional modes, which turn into themselves). Within a group it follows from the rows
+A of Phi that the body's data give: the translations and rotations of its marker nodes on the
+axis (G turns them as vectors), and the integrals ct = int rho phi dV and
+cr_c = int rho (x - c) x phi dV (turned as vectors too): A V_g X = (a x A) V_g by least squares,
+X made skew. The residual relative to |A V_g| tells whether the body is axisymmetric
+(AXISYMMETRIC; so must its inertia be about a). A body that is not, or whose groups the rows do
+not determine, keeps its modal coordinates in its own turning axes (L = 0): its model is that of
+the operating instant.
 
 Whirl direction: for a mode shape v and the body's rows, Im(v^H M G v) is (up to the factor
 omega / 2) the mean angular momentum about a of the mode's motion; its sign against the spin is
@@ -66,7 +67,8 @@ def _rotation(quat: np.ndarray) -> np.ndarray:
     return r
 
 
-def modal_generator(m_qq: np.ndarray, k_qq: np.ndarray, rows: np.ndarray, turned: np.ndarray) -> tuple[np.ndarray, bool]:
+def modal_generator(m_qq: np.ndarray, k_qq: np.ndarray, rows: np.ndarray,
+                    turned: np.ndarray) -> tuple[np.ndarray, bool]:
     """L (n, n) with rows @ L = turned (module docstring), and whether the rows determine it
     exactly (every group of equal frequencies identified with a residual below AXISYMMETRIC).
 
