@@ -6,7 +6,10 @@ steel shaft of 1.5 m, d = 50 mm (6 Timoshenko elements of 0.25 m), two disks at 
 bearings k = 1e6 N/m at both ends. modelkit models it as ONE flexible body (FFRF, Craig-Bampton,
 interfaces: the bearing and disk nodes, fixed-interface modes up to 1000 Hz: 24 modal
 coordinates), the disks as point masses of the FE model, the bearings as bushings to ground,
-and linearises numerically about the steady spin (rotor_helpers.linearise).
+and linearises numerically about the steady spin in coordinates rotating with it
+(rotor_helpers.linearise): the check of the kernels. The product path (operating point at speed,
+modelkit.linear.linearize in non-rotating coordinates, modal analysis, Campbell) meets the same
+numbers in tests/test_spin.py.
 
 Reference: ROSS (PyPI `ross-rotordynamics`) version 2.3.0, run once by hand (ROSS is not
 needed to run this test); the model, exactly:

@@ -22,6 +22,7 @@ from test_rotor import ROSS_AT_REST, ROSS_AT_SPEED
 
 from modelkit.flex.body_file import write_flexible_body
 from modelkit.flex.invariants import skew
+from modelkit.linear.frequency_response import export_state_space
 from modelkit.linear.linearize import coordinate_names, linearize
 from modelkit.linear.modal_analysis import modal_analysis
 from modelkit.linear.modal_study import modal_study
@@ -67,7 +68,7 @@ def test_at_rest_the_pairs_of_ross(rotor) -> None:
 
 
 @pytest.mark.parametrize("speed_rpm", sorted(ROSS_AT_SPEED))
-def test_whirl_at_speed_through_the_product_path_agrees_with_ross(rotor, speed_rpm: float) -> None:
+def test_whirl_at_speed_through_the_product_path_agrees_with_ross(rotor, speed_rpm: float, tmp_path: Path) -> None:
     # operating point at: speed= (the initial spin scaled, settled by the time integration, the
     # shaft turned by 4 to 10 rad at the operating instant), linearize, complex modes
     _, _, system = rotor
@@ -88,6 +89,12 @@ def test_whirl_at_speed_through_the_product_path_agrees_with_ross(rotor, speed_r
     # the split (forward - backward) of the first pair, 0.911 rad/s at 2000 rpm, to 1e-3
     forward, backward = _lateral(omega, analysis.whirl, +1), _lateral(omega, analysis.whirl, -1)
     assert forward[0] - backward[0] == pytest.approx(first_f - first_b, rel=1e-3)
+    # the exported state space (`modelkit linearize --export`) says so and has the same eigenvalues
+    exported = np.load(export_state_space(linear, tmp_path / "ss.npz"))
+    assert str(exported["frequency_frame"]) == "inertial"
+    eigen = np.linalg.eigvals(exported["A"]).imag
+    for ross in (first_b, first_f, second_b, second_f):
+        assert np.min(np.abs(eigen - ross)) < 2e-5 * ross
 
 
 def test_campbell_over_speed_tracks_the_ross_whirls(rotor, tmp_path: Path) -> None:

@@ -153,6 +153,7 @@ def export_state_space(system: LinearSystem, path: Path) -> Path:
     names = {"states": state_names(system), "coordinates": system.coordinates, "inputs": system.inputs,
              "outputs": system.outputs}
     data = {"A": a, "B": b, "C": c, "D": d, "operating_point": system.operating_point,
+            "frequency_frame": system.frequency_frame,
             **{key: np.array(value, dtype=object) for key, value in names.items()}}  # cell arrays in MATLAB
     path.parent.mkdir(parents=True, exist_ok=True)
     if path.suffix == ".npz":
