@@ -86,13 +86,14 @@ def rotor_body(shaft: Shaft, cutoff_hz: float = CUTOFF_HZ) -> FlexibleBody:
     return craig_bampton(shaft.fe, interface_nodes(shaft), cutoff_hz=cutoff_hz)
 
 
-def _bearings(body_path: str, nodes: dict[str, int | None], positions: dict[str, tuple]) -> tuple[list, list]:
+def _bearings(body_path: str, nodes: dict[str, int | None], positions: dict[str, tuple],
+              bearing_k_z: float = BEARING_K) -> tuple[list, list]:
     markers, elements = [], []
     for name, x in BEARINGS.items():
         markers.append(Marker(f"ground.{name}", "ground", (x, 0.0, 0.0), I3))
         markers.append(Marker(f"{body_path}.{name}", body_path, positions[name], I3, node=nodes[name]))
         elements.append(Element(f"bearing_{name}", "bushing", f"ground.{name}", f"{body_path}.{name}", {
-            "stiffness": (AXIAL_K, BEARING_K, BEARING_K, 0.0, 0.0, 0.0), "damping": (0.0,) * 6,
+            "stiffness": (AXIAL_K, BEARING_K, bearing_k_z, 0.0, 0.0, 0.0), "damping": (0.0,) * 6,
             "preload": (0.0,) * 6, "dynamic_factor": 1.0, "frame": "from"}))
     return markers, elements
 
@@ -102,12 +103,13 @@ def _system(body: Body, markers: list, elements: list) -> System:
                   SolverSettings("gen-alpha", 0.1, 1e-4, 1000.0, 1e-6, 1e-9, 1.0, "rest"), ("*",), ("*",), ())
 
 
-def flexible_rotor(shaft: Shaft, body_data: FlexibleBody, spin: float) -> System:
-    """The rotor as one FFRF body spinning at `spin` rad/s about x, no gravity."""
+def flexible_rotor(shaft: Shaft, body_data: FlexibleBody, spin: float, bearing_k_z: float = BEARING_K) -> System:
+    """The rotor as one FFRF body spinning at `spin` rad/s about x, no gravity; the bearings'
+    stiffness along z (N/m) may differ from that along y (ROSS's rotor_example: 0.8e6 N/m)."""
     body = Body("shaft", body_data.mass, I3, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), I3,
                 flexible=FlexibleRef("rotor.h5", body_data.n_modes), angular_velocity=(spin, 0.0, 0.0))
     markers, elements = _bearings("shaft", {n: shaft.node(n) for n in BEARINGS},
-                                  {n: (x, 0.0, 0.0) for n, x in BEARINGS.items()})
+                                  {n: (x, 0.0, 0.0) for n, x in BEARINGS.items()}, bearing_k_z)
     return _system(body, markers, elements)
 
 

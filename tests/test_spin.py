@@ -31,6 +31,18 @@ from modelkit.linear.spin import spinning_bodies
 from modelkit.mbs.assembly import assemble
 from modelkit.mbs.system import Analysis
 
+# ROSS 2.3.0, the model of tests/test_rotor.py's docstring with ROSS's own rotor_example bearings
+# (kxx = 1e6, kyy = 0.8e6 N/m: anisotropic), run once by hand:
+#     bearings = [rs.BearingElement(n, kxx=1e6, kyy=0.8e6, cxx=0.0, cyy=0.0) for n in (0, 6)]
+#     modal = rs.Rotor(shaft, disks, bearings).run_modal(rpm * np.pi / 30, num_modes=12)
+#     print(modal.wd[:4], modal.whirl_direction()[:4])
+# wd (rad/s) of the first four lateral modes; whirl of the first two: Backward, Forward at speed
+# (the next two are 'Mixed' in ROSS: elliptic orbits whose sense changes along the shaft)
+ROSS_ANISOTROPIC = {
+    0.0: (91.79655318, 96.28899977, 274.56594513, 296.50048532),
+    2000.0: (91.75386174, 96.31965975, 272.48956918, 298.52249305),
+    5000.0: (91.53837345, 96.47199347, 264.73277433, 305.9973867),
+}
 FMAX_HZ = 60.0  # the first two lateral pairs (<= 314 rad/s = 50 Hz)
 AXIAL = 150.52  # rad/s: the axial mode on the 1e6 N/m axial bearing springs (no lateral motion; ROSS has none)
 SETTLE_S = 0.0215  # no damping, no load: the rotor started at its spin stays in its steady state; it has
@@ -95,6 +107,21 @@ def test_whirl_at_speed_through_the_product_path_agrees_with_ross(rotor, speed_r
     eigen = np.linalg.eigvals(exported["A"]).imag
     for ross in (first_b, first_f, second_b, second_f):
         assert np.min(np.abs(eigen - ross)) < 2e-5 * ross
+
+
+@pytest.mark.parametrize("speed_rpm", sorted(ROSS_ANISOTROPIC))
+def test_anisotropic_bearings_at_speed_agree_with_ross(rotor, speed_rpm: float) -> None:
+    # the rotor in non-rotating coordinates takes any supports: with ROSS's own bearings (0.8e6 N/m
+    # along one direction) the model is still time invariant (a rotating frame would not be)
+    shaft, body, system = rotor
+    linear = _at_speed(replace(flexible_rotor(shaft, body, 1.0, bearing_k_z=0.8e6), kit_root=system.kit_root),
+                       speed_rpm)
+    analysis = modal_analysis(linear, FMAX_HZ)
+    omega = 2 * np.pi * analysis.modes.natural_frequencies_hz
+    lateral = (omega > 1.0) & (np.abs(omega - AXIAL) > 1.0)
+    np.testing.assert_allclose(omega[lateral], ROSS_ANISOTROPIC[speed_rpm], rtol=2e-5)
+    if speed_rpm > 0:
+        assert list(analysis.whirl[lateral][:2]) == [-1, 1]
 
 
 def test_campbell_over_speed_tracks_the_ross_whirls(rotor, tmp_path: Path) -> None:
