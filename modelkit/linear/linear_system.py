@@ -28,7 +28,7 @@ directions) and whether the model of the body is time invariant (axisymmetric ab
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import ClassVar, Protocol
 
 import numpy as np
 from scipy.sparse import coo_matrix, csc_matrix
@@ -98,7 +98,7 @@ class LinearSystem:
     spinning: tuple[SpinningBody, ...] = ()  # fastest first
 
     # the frame of the frequencies (and whirl directions): non-rotating coordinates (module docstring)
-    frequency_frame = "inertial"
+    frequency_frame: ClassVar[str] = "inertial"
 
     @property
     def n(self) -> int:
