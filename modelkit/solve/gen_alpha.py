@@ -111,6 +111,9 @@ def _norm(x: np.ndarray) -> float:
 # elements (a wheel on its rails, 1e9 N/m at offsets of 0.5 m) carries a residual of k eps L, about
 # 1e-7 N, however small its net force, so the step is converged at 1e-10 of the element loads.
 LOAD_ROUNDOFF = 1e-10
+# A force computed from positions of magnitude |x| carries a round-off of about k |x| eps per
+# element; a few elements meet on a body.
+POSITION_ROUNDOFF = 4.0
 
 
 @nb.njit(**JIT)

@@ -15,6 +15,9 @@ and the norm of the element loads (forces in N and torques in N m of every eleme
 at the present iterate, as the time integration's round-off floor LOAD_ROUNDOFF * |element loads|
 (modelkit/solve/gen_alpha.py): a body at rest between stiff elements carries a residual of about
 k eps |x| however small its net force, so a fixed 1 N scale without gravity is below that floor.
+Unloaded (no weight, springs at their free length) that scale is zero; then the iteration ends when
+a Newton step moves no unknown by more than STEP_ROUNDOFF (|x|_max + 1 m), the round-off of the
+positions, since the residual left is the round-off of the forces.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ class EquilibriumError(RuntimeError):
 
 FIRST_STEP = 1e-5  # m (rad) the first step moves the most loaded body under its load
 GROWTH_LIMIT = 10.0  # a step may raise the residual by this factor before the pseudo time shrinks
+STEP_ROUNDOFF = 100.0 * np.finfo(float).eps  # a Newton step below this times (|x| + 1 m) moves nothing
 
 
 def static_equilibrium(assembly: Assembly, t: float = 0.0, max_iterations: int = 200,
@@ -115,6 +119,11 @@ def static_equilibrium(assembly: Assembly, t: float = 0.0, max_iterations: int =
             tau *= 0.25  # the step ran into a stiff contact: shorter pseudo time
         x -= dx
         r[:] = trial
+        if new_norm <= norm and float(np.abs(dx).max()) <= STEP_ROUNDOFF * (float(np.abs(pos).max(initial=0.0)) + 1.0):
+            # Newton no longer moves anything beyond the round-off of the positions: the residual
+            # left is the round-off of the forces (an unloaded system, where the load scale is 0)
+            q, z = apply(x)
+            return pos.copy(), quat.copy(), q, z, iteration + 1
         loads = element_loads()  # the last evaluation was at the accepted x
         # the pseudo time doubles after each step that did not raise the residual (Newton's method in
         # the limit: the shift falls by 4 per step) and stays after one that raised it

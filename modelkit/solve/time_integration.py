@@ -21,6 +21,7 @@ from modelkit.mbs.flexible import mass_times
 from modelkit.mbs.forces import N_VALUES, evaluate
 from modelkit.mbs.system import SolverSettings
 from modelkit.solve import gen_alpha
+from modelkit.solve.gen_alpha import POSITION_ROUNDOFF
 from modelkit.solve.jacobian import build_graph, finite_difference
 from modelkit.solve.sparse_lu import factor, sparsest_ordering, sparsified
 from modelkit.solve.static import static_equilibrium
@@ -119,11 +120,6 @@ def _blame(assembly: Assembly, res: np.ndarray) -> str:
     attached = [p for p, ends in zip(assembly.element_paths, assembly.element_bodies) if b in ends]
     near = f"; elements on it: {', '.join(attached[:6])}" if attached else ""
     return f"largest residual at body '{assembly.body_paths[b]}'{near}"
-
-
-# A force computed from positions of magnitude |x| carries a round-off of about k |x| eps per
-# element; a few elements meet on a body.
-POSITION_ROUNDOFF = 4.0
 
 
 class GenAlpha:
