@@ -12,7 +12,6 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-import scipy.sparse as sp
 
 from modelkit.flex.craig_bampton import craig_bampton
 from modelkit.mbs.assembly import assemble
@@ -51,14 +50,16 @@ def test_partial_difference_keeps_the_modal_columns() -> None:
         step_residual(integ.h, x, w, w, *state, integ.c, integ.h, a.model, work, scratch, out)
 
     graph = build_graph(a)
-    full = finite_difference(graph, w, f, minimum_step=1e-3).toarray()
+    full = finite_difference(graph, w, f, minimum_step=1e-3)
     flexible_columns = graph.columns[int(a.flexible.body[0])]
     rigid_columns = np.setdiff1d(np.arange(graph.n), flexible_columns)
     assert graph.rigid_colours and rigid_columns.size == 6
-    marker = np.full_like(full, 7.0)  # a previous matrix whose modal columns are recognisable
-    partial = finite_difference(graph, w, f, minimum_step=1e-3, previous=sp.csc_matrix(marker)).toarray()
-    np.testing.assert_array_equal(partial[:, flexible_columns], 7.0)
-    np.testing.assert_array_equal(partial[:, rigid_columns], full[:, rigid_columns])
+    marker = full.copy()
+    marker.data[:] = 7.0  # a previous matrix whose modal columns are recognisable
+    partial = finite_difference(graph, w, f, minimum_step=1e-3, previous=marker).toarray()
+    np.testing.assert_array_equal(partial[:, flexible_columns], marker.toarray()[:, flexible_columns])
+    np.testing.assert_array_equal(partial[:, rigid_columns], full.toarray()[:, rigid_columns])
+    assert np.abs(full.toarray()[:, rigid_columns]).max() > 0.1  # differenced (the tip mass, 0.5 kg), not zero
 
 
 def test_partial_refresh_gives_the_same_motion(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -214,7 +214,10 @@ def test_wheelset_slips_when_the_motor_torque_exceeds_the_adhesion() -> None:
     lhs = np.array([[inertia, h.MU * h.R0], [s_a * h.RATIO * h.ROTOR_J / r_b1, 1.0]])
     rhs = np.array([h.RATIO * h.T_MAX, light + s_a * h.T_MAX / r_b1])
     spin_up, load = np.linalg.solve(lhs, rhs)  # 32.9 rad/s^2, 45.5 kN
-    assert normal.mean() == pytest.approx(load, rel=1e-2)
+    # the wheel load rings (std 4 - 6 kN) while the slipping wheelset spins up, settled from 0.6 s
+    # (std 1 kN)
+    settled = t[window] > 0.6
+    assert normal[settled].mean() == pytest.approx(load, rel=1e-2)
     spin = u[window, 6 * h.WS + 4]
     assert np.polyfit(t[window], spin, 1)[0] == pytest.approx(spin_up, rel=1e-2)
     # (with J_m instead of i^2 J_m the wheels would spin up 24 % faster)

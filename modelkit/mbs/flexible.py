@@ -72,18 +72,26 @@ class Flexible(NamedTuple):
 
 
 @nb.njit(**JIT)
-def shape_times(phi: np.ndarray, n: int, x: np.ndarray) -> tuple:
+def shape_times(phi: np.ndarray, n: int, x: np.ndarray, rotates: bool) -> tuple:
     """The six rows of a node's row-major 6 x n shape block times the n-vector x (translation,
-    then rotation; one pass over x, six independent sums that the compiler vectorises)."""
+    then rotation, zero for a 3-DOF solid node; one pass over x, independent sums that the
+    compiler vectorises)."""
     s0 = s1 = s2 = s3 = s4 = s5 = 0.0
-    for k in range(n):
-        xk = x[k]
-        s0 += phi[k] * xk
-        s1 += phi[n + k] * xk
-        s2 += phi[2 * n + k] * xk
-        s3 += phi[3 * n + k] * xk
-        s4 += phi[4 * n + k] * xk
-        s5 += phi[5 * n + k] * xk
+    if rotates:
+        for k in range(n):
+            xk = x[k]
+            s0 += phi[k] * xk
+            s1 += phi[n + k] * xk
+            s2 += phi[2 * n + k] * xk
+            s3 += phi[3 * n + k] * xk
+            s4 += phi[4 * n + k] * xk
+            s5 += phi[5 * n + k] * xk
+    else:
+        for k in range(n):
+            xk = x[k]
+            s0 += phi[k] * xk
+            s1 += phi[n + k] * xk
+            s2 += phi[2 * n + k] * xk
     return s0, s1, s2, s3, s4, s5
 
 
@@ -94,9 +102,9 @@ def node_states(flex: Flexible, q: np.ndarray, u: np.ndarray, bodies: BodyStates
     for j in range(flex.node_flex.shape[0]):
         f = flex.node_flex[j]
         b, qo, n, po = flex.body[f], flex.qo[f], flex.n[f], flex.node_po[j]
-        phi = flex.node_phi[po:po + 6 * n]  # rotation rows are zero on a 3-DOF solid node
-        ux, uy, uz, tx, ty, tz = shape_times(phi, n, q[qo:qo + n])
-        vx, vy, vz, ox, oy, oz = shape_times(phi, n, u[nb6 + qo:nb6 + qo + n])
+        phi, rotates = flex.node_phi[po:po + 6 * n], flex.node_rotates[j]
+        ux, uy, uz, tx, ty, tz = shape_times(phi, n, q[qo:qo + n], rotates)
+        vx, vy, vz, ox, oy, oz = shape_times(phi, n, u[nb6 + qo:nb6 + qo + n], rotates)
         r = load3x3(bodies.rot, b)
         px, py, pz = flex.node_x[j, 0] + ux, flex.node_x[j, 1] + uy, flex.node_x[j, 2] + uz
         wx, wy, wz = u[6 * b + 3], u[6 * b + 4], u[6 * b + 5]
@@ -113,7 +121,7 @@ def node_states(flex: Flexible, q: np.ndarray, u: np.ndarray, bodies: BodyStates
         bodies.vel[row, 2] = u[6 * b + 2] + gz
         gx, gy, gz = mul_vec(r, wx + ox, wy + oy, wz + oz)
         bodies.omega[row, 0], bodies.omega[row, 1], bodies.omega[row, 2] = gx, gy, gz
-        frame = mul(r, exp_tuple(tx, ty, tz)) if flex.node_rotates[j] else r
+        frame = mul(r, exp_tuple(tx, ty, tz)) if rotates else r
         for i in range(3):
             for c in range(3):
                 bodies.rot[row, i, c] = frame[3 * i + c]
@@ -146,9 +154,13 @@ def generalised_forces(flex: Flexible, q: np.ndarray, u: np.ndarray, gravity: np
         q_out[k6 + 5] += px * bfy - py * bfx + btz
         phi = flex.node_phi[po:po + 6 * n]
         modal = q_out[nb6 + qo:nb6 + qo + n]
-        for k in range(n):
-            modal[k] += (phi[k] * bfx + phi[n + k] * bfy + phi[2 * n + k] * bfz
-                         + phi[3 * n + k] * btx + phi[4 * n + k] * bty + phi[5 * n + k] * btz)
+        if flex.node_rotates[j]:
+            for k in range(n):
+                modal[k] += (phi[k] * bfx + phi[n + k] * bfy + phi[2 * n + k] * bfz
+                             + phi[3 * n + k] * btx + phi[4 * n + k] * bty + phi[5 * n + k] * btz)
+        else:  # a 3-DOF solid node: no rotation shapes
+            for k in range(n):
+                modal[k] += phi[k] * bfx + phi[n + k] * bfy + phi[2 * n + k] * bfz
     for f in range(flex.body.shape[0]):
         b, qo, n, mo = flex.body[f], flex.qo[f], flex.n[f], flex.mo[f]
         r = load3x3(bodies.rot, b)

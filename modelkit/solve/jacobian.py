@@ -30,10 +30,18 @@ class Graph:
     colours: list[list[int]]
     rigid_colours: list[list[int]]
     n: int
-    rows: list[np.ndarray] = field(init=False)  # rows that see the columns of each node
+    rows: list[np.ndarray] = field(init=False)  # rows that see the columns of each node, ascending
+    indptr: np.ndarray = field(init=False)  # the Jacobian's CSC pattern: column c has the rows of its node
+    indices: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
-        self.rows = [np.concatenate([self.columns[r] for r in hood]) for hood in self.neighbourhood]
+        self.rows = [np.sort(np.concatenate([self.columns[r] for r in hood])) for hood in self.neighbourhood]
+        node_of = np.zeros(self.n, dtype=np.int64)
+        for v, cols in enumerate(self.columns):
+            node_of[cols] = v
+        counts = np.array([self.rows[v].size for v in node_of], dtype=np.int64)
+        self.indptr = np.concatenate([[0], np.cumsum(counts)])
+        self.indices = np.concatenate([self.rows[v] for v in node_of]) if self.n else np.zeros(0, dtype=np.int64)
 
 
 def _colour(nodes: list[int], adjacency: list[set[int]]) -> list[list[int]]:
@@ -88,16 +96,18 @@ def finite_difference(graph: Graph, x: np.ndarray, f: Callable[[np.ndarray, np.n
     modified Newton converge in one iteration on linear problems). The step of column c is
     relative_step * max(minimum_step, |x_c|).
 
-    With `previous` (a Jacobian of the same f), only the columns of the nodes other than flexible
-    bodies are differenced and the modal columns are taken from `previous`: a few dozen
-    evaluations instead of one per modal coordinate."""
+    The matrix has the graph's fixed pattern (every row a node's neighbourhood sees), so that its
+    factorisation can reuse an ordering. With `previous` (an earlier result of this function for
+    the same graph), only the columns of the nodes other than flexible bodies are differenced and
+    the modal columns are taken from `previous`: a few dozen evaluations instead of one per modal
+    coordinate."""
     n = graph.n
     colours = graph.colours if previous is None else graph.rigid_colours
     f0 = np.zeros(n)
     f(x, f0)
     fp = np.zeros(n)
     fm = np.zeros(n)
-    rows, cols, vals = [], [], []
+    data = np.zeros(graph.indices.size) if previous is None else previous.data.copy()
     xp = x.copy()
     for group in colours:
         width = max(len(graph.columns[v]) for v in group)
@@ -117,15 +127,6 @@ def finite_difference(graph: Graph, x: np.ndarray, f: Callable[[np.ndarray, np.n
                 f(xp, fm)
             for v, col, step in perturbed:
                 r = graph.rows[v]
-                rows.append(r)
-                cols.append(np.full(r.shape[0], col))
-                vals.append((fp[r] - fm[r]) / (2.0 * step) if central else (fp[r] - f0[r]) / step)
-    fresh = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)) if rows \
-        else sp.csc_matrix((n, n))
-    if previous is None:
-        return fresh
-    kept = np.ones(n)
-    for group in colours:
-        for v in group:
-            kept[graph.columns[v]] = 0.0
-    return (previous @ sp.diags(kept) + fresh).tocsc()
+                data[graph.indptr[col]:graph.indptr[col + 1]] = (fp[r] - fm[r]) / (2.0 * step) if central \
+                    else (fp[r] - f0[r]) / step
+    return sp.csc_matrix((data, graph.indices, graph.indptr), shape=(n, n))

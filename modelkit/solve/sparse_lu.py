@@ -70,20 +70,45 @@ def sparsified(matrix: sp.spmatrix, tolerance: float) -> sp.csr_matrix:
     `tolerance`, while the factors of a flexible body's dense modal block (element couplings
     Phi^T K Phi that are weak against the modal mass) lose most of their fill.
     """
+    m = _sorted_csr(matrix)
+    return lumped(m, smallest_entries(m, tolerance))
+
+
+def _sorted_csr(matrix: sp.spmatrix) -> sp.csr_matrix:
     m = sp.csr_matrix(matrix, copy=True)
     m.sum_duplicates()
     m.sort_indices()
-    _drop_smallest(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, tolerance)
+    return m
+
+
+def smallest_entries(matrix: sp.spmatrix, tolerance: float) -> np.ndarray:
+    """Mask over the data of the sorted CSR form of `matrix`: in each row the smallest off-diagonal
+    entries whose magnitudes sum to at most tolerance |a_ii| (what `sparsified` drops). Matrices
+    of one pattern (the integrator's iteration matrices) share it, so it need not be redone for
+    each."""
+    m = _sorted_csr(matrix)
+    dropped = np.zeros(m.nnz, dtype=np.bool_)
+    _mark_smallest(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, tolerance, dropped)
+    return dropped
+
+
+def lumped(matrix: sp.spmatrix, dropped: np.ndarray) -> sp.csr_matrix:
+    """The matrix without the entries `dropped` (a mask over its sorted CSR data), which are added
+    to the diagonal, as in modified ILU: then A 1 is kept, so a rigid translation of bodies joined
+    by elements stays force-free, and with it the momentum balance of each Newton update."""
+    m = _sorted_csr(matrix)
+    rows = np.repeat(np.arange(m.shape[0]), np.diff(m.indptr))
+    diagonal = m.indices == rows
+    extra = np.bincount(rows[dropped], weights=m.data[dropped], minlength=m.shape[0])
+    m.data[dropped] = 0.0
+    m.data[diagonal] += extra[rows[diagonal]]
     m.eliminate_zeros()
     return m
 
 
 @nb.njit(**JIT)
-def _drop_smallest(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, tolerance: float) -> None:
-    """In each CSR row, zero the smallest off-diagonal entries whose magnitudes sum to at most
-    tolerance |a_ii| and add them to a_ii. The dropped entries go onto the diagonal (as in
-    modified ILU), so that A 1 is kept: a rigid translation of bodies joined by elements stays
-    force-free, and with it the momentum balance of each Newton update."""
+def _mark_smallest(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, tolerance: float,
+                   dropped: np.ndarray) -> None:
     for i in range(indptr.shape[0] - 1):
         lo, hi = indptr[i], indptr[i + 1]
         d = -1
@@ -95,14 +120,12 @@ def _drop_smallest(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, to
         size = np.abs(data[lo:hi])
         size[d - lo] = np.inf
         limit = tolerance * abs(data[d])
-        total, lumped = 0.0, 0.0
+        total = 0.0
         for k in np.argsort(size):
             total += size[k]
             if total > limit:
                 break
-            lumped += data[lo + k]
-            data[lo + k] = 0.0
-        data[d] += lumped
+            dropped[lo + k] = True
 
 
 def factor(matrix: sp.spmatrix, ordering: str | np.ndarray = "COLAMD") -> Factors:

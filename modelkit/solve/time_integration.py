@@ -23,7 +23,7 @@ from modelkit.mbs.system import SolverSettings
 from modelkit.solve import gen_alpha
 from modelkit.solve.gen_alpha import POSITION_ROUNDOFF
 from modelkit.solve.jacobian import build_graph, finite_difference
-from modelkit.solve.sparse_lu import factor, sparsest_ordering, sparsified
+from modelkit.solve.sparse_lu import factor, lumped, smallest_entries, sparsest_ordering
 from modelkit.solve.static import static_equilibrium
 
 
@@ -135,11 +135,14 @@ class GenAlpha:
     # Off-diagonal entries of the iteration matrix dropped before factoring, as a fraction of the
     # diagonal per row (sparse_lu.sparsified), when its full factors hold more than
     # DENSE_FACTORS entries per row (flexible bodies' dense modal blocks; decided at the first
-    # factorisation). Measured on the bundled ride: frame and housings elastic (238 entries per
-    # row), L + U 118k -> 57k entries at 3.81 -> 3.91 Newton iterations per step (first 0.05 s);
-    # the rigid ride (27 per row) gains nothing (3.81 -> 3.96 per step over the whole ride, the
-    # same wall time) and keeps its exact matrix, as does a linear chain (3 per row: one iteration).
-    drop_tolerance = 1e-2
+    # factorisation; the entries to drop are chosen at each full refresh and kept for the partial
+    # ones). Measured on the bundled EMU at 60 km/h with frame and housings elastic (238 entries
+    # per row), 0.6 s: L + U 118k (exact) -> 57k -> 33k entries for tolerances 0, 0.01, 0.03, at
+    # 4.1 Newton iterations per step for all three, 8.8 s CPU at 0.03 against 9.1 s at 0.01 (0.1:
+    # 23k entries but 5.1 iterations, 27 s); the rigid ride (27 per row) gains nothing (3.81 ->
+    # 3.96 per step over the whole ride, the same wall time) and keeps its exact matrix, as does a
+    # linear chain (3 per row: one iteration).
+    drop_tolerance = 3e-2
     DENSE_FACTORS = 50
     # A refresh after slow convergence differences only the columns of the rigid bodies and
     # element states (where gear meshes and bearings make the matrix stale) and keeps the modal
@@ -171,6 +174,7 @@ class GenAlpha:
         self._stiffness_scale = 0.0  # N/m: the largest stiffness on a body row, from the last iteration matrix
         self._matrix: sp.csc_matrix | None = None  # the last iteration matrix for the step h (before sparsifying)
         self._partial_updates = 0  # since the last full one
+        self._dropped = np.zeros(0, dtype=bool)  # entries of the iteration matrix left out of its factors
 
     def _scratch(self) -> tuple:
         a = self.assembly
@@ -212,7 +216,9 @@ class GenAlpha:
                 full = factor(matrix)
                 self.sparsify = full.l_val.size + full.u_val.size > self.DENSE_FACTORS * matrix.shape[0]
             if self.sparsify:
-                matrix = sparsified(matrix, self.drop_tolerance)
+                if previous is None:  # the entries to drop, chosen anew at each full refresh
+                    self._dropped = smallest_entries(matrix, self.drop_tolerance)
+                matrix = lumped(matrix, self._dropped)
             if self.ordering is None:
                 factors = factor(matrix, sparsest_ordering(matrix))
                 self.ordering = factors.perm_c  # the column permutation serves the whole run
