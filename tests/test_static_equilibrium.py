@@ -119,8 +119,8 @@ def test_the_loaded_standstill_of_seed_004_is_a_static_equilibrium() -> None:
     # flange take the weight downwards
     assert sum(work.elem_force[row[p], 2] for p in to_ground) == pytest.approx(-weight, rel=1e-6)
     assert work.elem_values[row["motor.airgap"], 0] == pytest.approx(150.0, rel=1e-12)
-    # the side shaft takes only the parasitic remainder, 0.13 % of the brake torque (the gear meshes'
-    # forces act at the pinions' pitch points, so the wheels' lever arms follow the loaded centre
-    # distances, 40 um longer); the ripple at the standstill angle would be 1.5 %
+    # the side shaft takes only a parasitic remainder, 0.04 % of the brake torque (0.13 % while the
+    # gear meshes' line of action ignored the loaded centre distances, 40 um longer); the ripple at
+    # the standstill angle would be 1.5 %
     brake = 150.0 * 55 / 22 * 97 / 28
-    assert abs(work.elem_torque[row["side_shaft.bushing"], 1]) < 2e-3 * brake
+    assert abs(work.elem_torque[row["side_shaft.bushing"], 1]) < 1e-3 * brake
