@@ -4,6 +4,7 @@ and JUnit, the process pool against Dask, and bad campaign input."""
 from __future__ import annotations
 
 import csv
+import math
 import sqlite3
 import textwrap
 import xml.etree.ElementTree as ET
@@ -217,3 +218,79 @@ def test_a_modal_campaign_gives_the_first_natural_frequency(kit: Path) -> None:
     column = rows[0].index("f1 [Hz]")
     for row, k in zip(rows[1:], (1.0e6, 2.2e6)):
         assert float(row[column]) == pytest.approx((k / MASS_KG) ** 0.5 / (2 * 3.141592653589793), rel=1e-3)
+
+
+def test_an_frf_campaign_gives_the_resonance_peak_of_the_oscillator(kit: Path) -> None:
+    # analysis: frf writes /frf per variant; for the CI oscillator (m on k_z, c_z; the other
+    # directions of the joint far stiffer) the receptance z/F_z peaks at w_d = w_n sqrt(1 - 2 zeta^2)
+    # with |H| = 1 / (2 zeta k sqrt(1 - zeta^2)) (Inman, Engineering Vibration, eq. 2.39 - 2.40)
+    (kit / "scenarios/ci_oscillator_frf.yaml").write_text(textwrap.dedent("""
+        kind: scenario
+        schema: 1
+        base: ci_oscillator
+        analysis:
+          type: frf
+          at: static
+          fmin: 20 Hz
+          fmax: 60 Hz
+          df: 0.005 Hz
+          inputs:
+            push: {marker: load_point, quantity: force, direction: [0, 0, 1]}
+          outputs:
+            lift: {marker: load_point, quantity: displacement, direction: [0, 0, 1]}
+        """).lstrip("\n"))
+    (kit / "campaigns/frf.yaml").write_text(textwrap.dedent("""
+        kind: campaign
+        schema: 1
+        scenario: ci_oscillator_frf
+        analysis: frf
+        grid:
+          overrides:
+            joint.stiffness_z: [2.2e6 N/m, 4.4e6 N/m]
+        responses:
+          peak: {channel: frf/lift/push, measure: frf_max, unit: um/N}
+          at: {channel: frf/lift/push, measure: frf_peak_frequency, unit: Hz}
+        """).lstrip("\n"))
+    result = Cli(kit)("campaign", "campaigns/frf.yaml", "--in-process")
+    assert result.exit_code == 0, result.stdout + result.stderr
+    rows = _csv(kit, "frf")
+    peak, at = rows[0].index("peak [um/N]"), rows[0].index("at [Hz]")
+    c = 2400.0  # N s/m, joint.damping_z of models/ci_oscillator.yaml
+    for row, k in zip(rows[1:], (2.2e6, 4.4e6)):
+        zeta = c / (2 * (k * MASS_KG) ** 0.5)
+        f_peak = (k / MASS_KG) ** 0.5 * (1 - 2 * zeta**2) ** 0.5 / (2 * math.pi)
+        assert float(row[at]) == pytest.approx(f_peak, abs=0.01)
+        assert float(row[peak]) == pytest.approx(1e6 / (2 * zeta * k * (1 - zeta**2) ** 0.5), rel=1e-3)
+
+
+def test_an_frf_response_names_a_pair_of_the_analysis(kit: Path) -> None:
+    (kit / "scenarios/ci_oscillator_frf.yaml").write_text(textwrap.dedent("""
+        kind: scenario
+        schema: 1
+        base: ci_oscillator
+        analysis:
+          type: frf
+          inputs:
+            push: {marker: load_point, quantity: force, direction: [0, 0, 1]}
+          outputs:
+            lift: {marker: load_point, quantity: displacement, direction: [0, 0, 1]}
+        """).lstrip("\n"))
+    (kit / "campaigns/frf.yaml").write_text(textwrap.dedent("""
+        kind: campaign
+        schema: 1
+        scenario: ci_oscillator_frf
+        analysis: frf
+        grid:
+          overrides:
+            joint.stiffness_z: [2.2e6 N/m]
+        responses:
+          peak:
+            channel: frf/lfit/push
+            measure: frf_max
+            unit: m/N
+        """).lstrip("\n"))
+    result = Cli(kit)("campaign", "campaigns/frf.yaml", "--in-process")
+    assert result.exit_code == 2
+    assert result.stderr.strip() == ("error: campaigns/frf.yaml:10: response 'peak': unknown analysis output 'lfit' "
+                                     "(did you mean 'lift'?)")
+    assert not (kit / "results/campaigns/frf").exists()

@@ -9,16 +9,20 @@ from modelkit.kit.documents import CampaignDoc, ResponseDoc
 from modelkit.kit.errors import KitError, Where, did_you_mean
 from modelkit.kit.folder import Entry
 from modelkit.kit.units import UnitError, check_unit, dimensionality, from_si, to_si
+from modelkit.linear.study import UNITS as FRF_UNITS
 from modelkit.mbs.system import System
 from modelkit.post.orders import load_orders, vold_kalman
 from modelkit.post.signal import Signal, channel_path, load_signal
 from modelkit.post.spectra import amplitude_spectrum
+from modelkit.results.frf import read_frf
 from modelkit.results.reader import Result, open_result
 from modelkit.results.writer import SENSOR_UNITS
 
 ORDER_MEASURES = ("order_rms", "order_max", "resonance_speed")
+FRF_MEASURES = ("frf_max", "frf_peak_frequency")
 # The dimension each measure reports: that of the channel, a frequency or a rotational speed.
-MEASURE_DIMENSION = {"peak_frequency": "Hz", "first_frequency": "Hz", "resonance_speed": "rad/s"}
+MEASURE_DIMENSION = {"peak_frequency": "Hz", "first_frequency": "Hz", "resonance_speed": "rad/s",
+                     "frf_peak_frequency": "Hz"}
 
 
 def _fail(name: str, message: str, where: Where) -> KitError:
@@ -53,6 +57,28 @@ def _channel_unit(system: System, channel: str, name: str, where: Where) -> str 
                       "forces/<element>/<quantity>, operating/<channel>)", where)
 
 
+def _frf_pair(channel: str) -> tuple[str, str] | None:
+    """(output, input) of a channel `frf/<output>/<input>`, else None."""
+    group, _, rest = channel.partition("/")
+    output, _, inp = rest.partition("/")
+    return (output, inp) if group == "frf" and output and inp and "/" not in inp else None
+
+
+def _frf_unit(system: System, channel: str, name: str, where: Where) -> str:
+    """The unit of |H| of the pair `frf/<output>/<input>` of the system's analysis."""
+    pair = _frf_pair(channel)
+    if pair is None:
+        raise _fail(name, f"'{channel}' is not a frequency response: frf/<output>/<input>", where)
+    output, inp = pair
+    outputs = {o.name: o for o in system.analysis.outputs}
+    inputs = {i.name: i for i in system.analysis.inputs}
+    if output not in outputs:
+        raise _fail(name, f"unknown analysis output '{output}'" + did_you_mean(output, outputs), where)
+    if inp not in inputs:
+        raise _fail(name, f"unknown analysis input '{inp}'" + did_you_mean(inp, inputs), where)
+    return f"{FRF_UNITS[outputs[output].quantity]}/{FRF_UNITS[inputs[inp].quantity]}"
+
+
 def check_responses(entry: Entry[CampaignDoc], system: System) -> None:
     """Refuse responses that name a channel, order or unit the runs of `system` will not have."""
     orders = [o.name for o in system.operating if o.kind == "order"]
@@ -70,7 +96,13 @@ def check_responses(entry: Entry[CampaignDoc], system: System) -> None:
         elif response.channel is None:
             raise _fail(name, f"measure '{response.measure}' needs a `channel`", where)
         else:
-            unit = _channel_unit(system, response.channel, name, entry.where("responses", name, "channel"))
+            channel_where = entry.where("responses", name, "channel")
+            if response.measure in FRF_MEASURES:
+                if entry.doc.analysis != "frf":
+                    raise _fail(name, f"{response.measure} needs `analysis: frf`", where)
+                unit = _frf_unit(system, response.channel, name, channel_where)
+            else:
+                unit = _channel_unit(system, response.channel, name, channel_where)
             expected = MEASURE_DIMENSION.get(response.measure, unit)
             if expected is not None and dimensionality(expected) != dimensionality(response.unit):
                 raise _fail(name, f"unit '{response.unit}' does not fit measure '{response.measure}' of "
@@ -108,11 +140,28 @@ def _order_measure(result: Result, signal: Signal, response: ResponseDoc) -> tup
     return float(abs(speed.values[k])), "rad/s"
 
 
+def _frf_measure(result: Result, response: ResponseDoc) -> tuple[float, str]:
+    """Largest |H| of the pair over the analysed frequencies, or the frequency where it is."""
+    frf = read_frf(result.path)
+    output, inp = _frf_pair(str(response.channel)) or ("", "")
+    if output not in frf.outputs or inp not in frf.inputs:
+        raise ValueError(f"the frequency response has no pair '{response.channel}'")
+    o, i = frf.outputs.index(output), frf.inputs.index(inp)
+    magnitude = np.abs(frf.h[:, o, i])
+    k = int(np.argmax(magnitude))
+    if response.measure == "frf_max":
+        return float(magnitude[k]), f"{frf.output_units[o]}/{frf.input_units[i]}"
+    return float(frf.frequency_hz[k]), "Hz"
+
+
 def measure(result: Result, response: ResponseDoc) -> float:
     """The value of one response in its `unit`."""
     if response.measure == "first_frequency":
         frequencies = result["modes/frequencies"].data
         return from_si(float(np.min(frequencies[frequencies > 0])), response.unit)
+    if response.measure in FRF_MEASURES:
+        value, unit = _frf_measure(result, response)
+        return from_si(to_si(value, unit), response.unit)
     signal = _windowed(load_signal(result, str(response.channel)), to_si(response.start, "s"))
     if signal.time.size < 2:
         raise ValueError(f"the record of '{response.channel}' is shorter than `start`")

@@ -391,14 +391,15 @@ class DesignDoc(Strict):
 class ResponseDoc(Strict):
     """A named scalar extracted from each run (modelkit/campaign/responses.py).
 
-    `channel` is a result channel with a direction for vectors (`sensors/housing/acceleration:z`);
+    `channel` is a result channel with a direction for vectors (`sensors/housing/acceleration:z`),
+    or `frf/<output>/<input>` of a frequency response (`frf_max`, `frf_peak_frequency`);
     `order` names an order the loadcase declares (`mesh_1`) for `order_rms`, `order_max` and
     `resonance_speed`; `start` skips the start of the record (s); `bandwidth` is the Vold-Kalman
     filter bandwidth; `unit` the unit the value is reported in."""
 
     channel: str | None = None
     measure: Literal["max", "min", "mean", "rms", "order_rms", "order_max", "peak_frequency",
-                     "resonance_speed", "first_frequency"]
+                     "resonance_speed", "first_frequency", "frf_max", "frf_peak_frequency"]
     order: str | None = None
     start: Value = "0 s"
     bandwidth: Value = "20 Hz"
