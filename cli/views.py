@@ -218,7 +218,8 @@ def run_summary(summary: Any) -> None:
         ["method", f"{summary.system.solver.method}, step {s.step_size:.4g} s" if s.step_size else summary.system.solver.method],
         ["steps", s.steps],
         ["Newton iterations", f"{s.newton_iterations} ({s.newton_iterations / steps:.2f} per step)"],
-        ["Jacobian updates", s.jacobian_updates],
+        ["Jacobian updates", s.jacobian_updates if s.full_jacobian_updates in (0, s.jacobian_updates) else
+         f"{s.jacobian_updates} ({s.full_jacobian_updates} with the modal columns of the flexible bodies)"],
         ["step subdivisions", f"{s.subdivided_steps} (steps re-taken in halves where Newton failed)"],
         ["static equilibrium", f"{s.static_iterations} Newton iterations" if summary.system.solver.initial == "static" else "-"],
         ["wall time", f"{s.wall_time:.3f} s (compile / cache load {s.compile_time:.3f} s)"],
