@@ -220,25 +220,30 @@ def test_a_modal_campaign_gives_the_first_natural_frequency(kit: Path) -> None:
         assert float(row[column]) == pytest.approx((k / MASS_KG) ** 0.5 / (2 * 3.141592653589793), rel=1e-3)
 
 
+# the receptance of the CI oscillator's mass along z, 20 - 60 Hz (both natural frequencies of the
+# grid below inside)
+FRF_SCENARIO = textwrap.dedent("""
+    kind: scenario
+    schema: 1
+    base: ci_oscillator
+    analysis:
+      type: frf
+      at: static
+      fmin: 20 Hz
+      fmax: 60 Hz
+      df: 0.005 Hz
+      inputs:
+        push: {marker: load_point, quantity: force, direction: [0, 0, 1]}
+      outputs:
+        lift: {marker: load_point, quantity: displacement, direction: [0, 0, 1]}
+    """).lstrip("\n")
+
+
 def test_an_frf_campaign_gives_the_resonance_peak_of_the_oscillator(kit: Path) -> None:
     # analysis: frf writes /frf per variant; for the CI oscillator (m on k_z, c_z; the other
     # directions of the joint far stiffer) the receptance z/F_z peaks at w_d = w_n sqrt(1 - 2 zeta^2)
     # with |H| = 1 / (2 zeta k sqrt(1 - zeta^2)) (Inman, Engineering Vibration, eq. 2.39 - 2.40)
-    (kit / "scenarios/ci_oscillator_frf.yaml").write_text(textwrap.dedent("""
-        kind: scenario
-        schema: 1
-        base: ci_oscillator
-        analysis:
-          type: frf
-          at: static
-          fmin: 20 Hz
-          fmax: 60 Hz
-          df: 0.005 Hz
-          inputs:
-            push: {marker: load_point, quantity: force, direction: [0, 0, 1]}
-          outputs:
-            lift: {marker: load_point, quantity: displacement, direction: [0, 0, 1]}
-        """).lstrip("\n"))
+    (kit / "scenarios/ci_oscillator_frf.yaml").write_text(FRF_SCENARIO)
     (kit / "campaigns/frf.yaml").write_text(textwrap.dedent("""
         kind: campaign
         schema: 1
@@ -264,17 +269,7 @@ def test_an_frf_campaign_gives_the_resonance_peak_of_the_oscillator(kit: Path) -
 
 
 def test_an_frf_response_names_a_pair_of_the_analysis(kit: Path) -> None:
-    (kit / "scenarios/ci_oscillator_frf.yaml").write_text(textwrap.dedent("""
-        kind: scenario
-        schema: 1
-        base: ci_oscillator
-        analysis:
-          type: frf
-          inputs:
-            push: {marker: load_point, quantity: force, direction: [0, 0, 1]}
-          outputs:
-            lift: {marker: load_point, quantity: displacement, direction: [0, 0, 1]}
-        """).lstrip("\n"))
+    (kit / "scenarios/ci_oscillator_frf.yaml").write_text(FRF_SCENARIO)
     (kit / "campaigns/frf.yaml").write_text(textwrap.dedent("""
         kind: campaign
         schema: 1
