@@ -5,7 +5,12 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from modelkit.solve.sparse_lu import factor, solve, sparsified
+from modelkit.solve.sparse_lu import factor, lumped, smallest_entries, solve
+
+
+def sparsified(matrix: sp.spmatrix, tolerance: float) -> sp.csr_matrix:
+    """The matrix without its smallest entries within the row budget, as the integrator factors it."""
+    return lumped(matrix, smallest_entries(matrix, tolerance))
 
 
 def _matrix(seed: int = 3, n: int = 80) -> sp.csr_matrix:

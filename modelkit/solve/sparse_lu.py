@@ -61,19 +61,6 @@ def sparsest_ordering(matrix: sp.spmatrix) -> str:
     return min(ORDERINGS, key=lambda spec: (lambda f: f.L.nnz + f.U.nnz)(splu(a, permc_spec=spec)))
 
 
-def sparsified(matrix: sp.spmatrix, tolerance: float) -> sp.csr_matrix:
-    """The matrix without its smallest off-diagonal entries - in each row those whose magnitudes sum
-    to at most `tolerance` times the row's diagonal entry - which are added to the diagonal.
-
-    For modified Newton the factors need only approximate the iteration matrix: with the dropped
-    part dA bounded row-wise by tolerance |a_ii|, the contraction per iteration changes by about
-    `tolerance`, while the factors of a flexible body's dense modal block (element couplings
-    Phi^T K Phi that are weak against the modal mass) lose most of their fill.
-    """
-    m = _sorted_csr(matrix)
-    return lumped(m, smallest_entries(m, tolerance))
-
-
 def _sorted_csr(matrix: sp.spmatrix) -> sp.csr_matrix:
     m = sp.csr_matrix(matrix, copy=True)
     m.sum_duplicates()
@@ -83,9 +70,14 @@ def _sorted_csr(matrix: sp.spmatrix) -> sp.csr_matrix:
 
 def smallest_entries(matrix: sp.spmatrix, tolerance: float) -> np.ndarray:
     """Mask over the data of the sorted CSR form of `matrix`: in each row the smallest off-diagonal
-    entries whose magnitudes sum to at most tolerance |a_ii| (what `sparsified` drops). Matrices
+    entries whose magnitudes sum to at most tolerance |a_ii|, to be dropped by `lumped`. Matrices
     of one pattern (the integrator's iteration matrices) share it, so it need not be redone for
-    each."""
+    each.
+
+    For modified Newton the factors need only approximate the iteration matrix: with the dropped
+    part dA bounded row-wise by tolerance |a_ii|, the contraction per iteration changes by about
+    `tolerance`, while the factors of a flexible body's dense modal block (element couplings
+    Phi^T K Phi that are weak against the modal mass) lose most of their fill."""
     m = _sorted_csr(matrix)
     dropped = np.zeros(m.nnz, dtype=np.bool_)
     _mark_smallest(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, tolerance, dropped)

@@ -133,7 +133,7 @@ class GenAlpha:
     # at half the evaluations per update.
     central_differences = False
     # Off-diagonal entries of the iteration matrix dropped before factoring, as a fraction of the
-    # diagonal per row (sparse_lu.sparsified), when its full factors hold more than
+    # diagonal per row (sparse_lu.smallest_entries, lumped), when its full factors hold more than
     # DENSE_FACTORS entries per row (flexible bodies' dense modal blocks; decided at the first
     # factorisation; the entries to drop are chosen at each full refresh and kept for the partial
     # ones). Measured on the bundled EMU at 60 km/h with frame and housings elastic (238 entries
