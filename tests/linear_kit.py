@@ -44,19 +44,8 @@ KIT = {
           c: {unit: N*s/m, default: 0}
         """,
     "components/spring/linear/implementation.yaml": BASE_KIT["components/spring/linear/implementation.yaml"],
-    "components/anchor/component.yaml": """
-        kind: component
-        schema: 1
-        default: fixed
-        markers:
-          point: {description: a point of the ground}
-        """,
-    "components/anchor/fixed/implementation.yaml": """
-        kind: implementation
-        schema: 1
-        markers:
-          point: {body: ground}
-        """,
+    "components/anchor/component.yaml": BASE_KIT["components/anchor/component.yaml"],
+    "components/anchor/fixed/implementation.yaml": BASE_KIT["components/anchor/fixed/implementation.yaml"],
     "models/chain2.yaml": f"""
         kind: model
         schema: 1

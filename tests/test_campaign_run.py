@@ -237,6 +237,7 @@ FRF_SCENARIO = textwrap.dedent("""
       outputs:
         lift: {marker: load_point, quantity: displacement, direction: [0, 0, 1]}
     """).lstrip("\n")
+FRF_CAMPAIGN = "kind: campaign\nschema: 1\nscenario: ci_oscillator_frf\nanalysis: frf\n"
 
 
 def test_an_frf_campaign_gives_the_resonance_peak_of_the_oscillator(kit: Path) -> None:
@@ -244,11 +245,7 @@ def test_an_frf_campaign_gives_the_resonance_peak_of_the_oscillator(kit: Path) -
     # directions of the joint far stiffer) the receptance z/F_z peaks at w_d = w_n sqrt(1 - 2 zeta^2)
     # with |H| = 1 / (2 zeta k sqrt(1 - zeta^2)) (Inman, Engineering Vibration, eq. 2.39 - 2.40)
     (kit / "scenarios/ci_oscillator_frf.yaml").write_text(FRF_SCENARIO)
-    (kit / "campaigns/frf.yaml").write_text(textwrap.dedent("""
-        kind: campaign
-        schema: 1
-        scenario: ci_oscillator_frf
-        analysis: frf
+    (kit / "campaigns/frf.yaml").write_text(FRF_CAMPAIGN + textwrap.dedent("""
         grid:
           overrides:
             joint.stiffness_z: [2.2e6 N/m, 4.4e6 N/m]
@@ -270,11 +267,7 @@ def test_an_frf_campaign_gives_the_resonance_peak_of_the_oscillator(kit: Path) -
 
 def test_an_frf_response_names_a_pair_of_the_analysis(kit: Path) -> None:
     (kit / "scenarios/ci_oscillator_frf.yaml").write_text(FRF_SCENARIO)
-    (kit / "campaigns/frf.yaml").write_text(textwrap.dedent("""
-        kind: campaign
-        schema: 1
-        scenario: ci_oscillator_frf
-        analysis: frf
+    (kit / "campaigns/frf.yaml").write_text(FRF_CAMPAIGN + textwrap.dedent("""
         grid:
           overrides:
             joint.stiffness_z: [2.2e6 N/m]
