@@ -217,7 +217,8 @@ def run_summary(summary: Any) -> None:
         ["DOF", summary.dof],
         ["method", f"{summary.system.solver.method}, step {s.step_size:.4g} s" if s.step_size else summary.system.solver.method],
         ["steps", s.steps],
-        ["Newton iterations", f"{s.newton_iterations} ({s.newton_iterations / steps:.2f} per step)"],
+        ["Newton iterations", f"{s.newton_iterations} ({s.newton_iterations / steps:.2f} per step; "
+                              f"{s.predicted_steps / steps:.0%} of the steps ended on the predicted residual)"],
         ["Jacobian updates", s.jacobian_updates if s.full_jacobian_updates in (0, s.jacobian_updates) else
          f"{s.jacobian_updates} ({s.full_jacobian_updates} with the modal columns of the flexible bodies)"],
         ["step subdivisions", f"{s.subdivided_steps} (steps re-taken in halves where Newton failed)"],

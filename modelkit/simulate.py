@@ -98,6 +98,7 @@ def run_scenario(kit: Kit, engine: Engine, system: System, output: Path | None =
         stats.wall_time = time.perf_counter() - started
         writer.finish(status, message, {"wall_time_s": stats.wall_time, "compile_time_s": stats.compile_time,
                                         "steps": stats.steps, "newton_iterations": stats.newton_iterations,
+                                        "predicted_steps": stats.predicted_steps,
                                         "jacobian_updates": stats.jacobian_updates,
                                         "full_jacobian_updates": stats.full_jacobian_updates, "step_size_s": stats.step_size,
                                         "subdivided_steps": stats.subdivided_steps})

@@ -11,6 +11,7 @@ like `Body.velocity` for the centre of mass).
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -500,6 +501,53 @@ def test_physical_pendulum_on_ball_joint(record_property) -> None:
     assert len(tp) >= 4
     assert f_measured == pytest.approx(f_exact, rel=5e-3)
     assert np.max(np.abs(angle)) == pytest.approx(theta0, rel=1e-2)  # no energy gained or lost to speak of
+
+
+@pytest.mark.parametrize("output_rate", [250.0, 1000.0])
+def test_large_swing_pendulum_period_with_predicted_newton_convergence(output_rate: float, record_property) -> None:
+    """The pendulum above released from theta0 = 1.5 rad, h = 1e-3 s, Newton rtol 1e-6. Closed
+    form of the large-swing period (e.g. Landau & Lifshitz, Mechanics, sec. 11, problem 1a):
+    T = 4 sqrt(J_p / (m g l)) K(sin^2(theta0 / 2)), K the complete elliptic integral of the first
+    kind in the parameter m = k^2, J_p = J_x + m l^2; 1.16 times the small-amplitude period here.
+    Generalised-alpha's own period error is (omega h)^2 / 12 = 1.2e-5; measured 4.7e-5 with the
+    joint's compliance and the peak interpolation.
+
+    With four steps per output sample (250 Hz) the steps between samples may end on the residual
+    predicted from the contraction rate (gen_alpha.integrate) and those on a sample are checked;
+    with one (1000 Hz) every step is checked. Both periods within 1e-4 of the closed form, within
+    2e-6 of each other, the amplitude within 1e-5. (Steps that ended on a residual 1000 times the
+    limit - Newton at rtol 1e-3 - give a period error of 2.3e-4 here.)
+    """
+    from scipy.special import ellipk
+
+    m, l, jx = 1.0, 0.05, 1e-3
+    theta0 = 1.5
+    k, c = 1e7, 600.0
+    sys = system([body("bob", m, com=(0, 0, -l), inertia=diag(jx, 2e-3, 3e-3), rotation=rot_x(theta0))],
+                 [marker("pivot", "ground"), marker("bob.eye", "bob")],
+                 [bushing("joint", "pivot", "bob.eye", (k, k, k, 0, 0, 0), (c, c, c, 0, 0, 0))],
+                 gravity=(0, 0, -G), solver=settings(t_end=2.2, step=1e-3, output_rate=output_rate, rtol=1e-6))
+
+    def period_and_peaks(res) -> tuple[float, np.ndarray]:
+        tp, peaks = _peaks(res.t, np.arctan2(*quat_to_matrix(res.quat[:, 0])[:, 1:3, 2].T))
+        assert len(tp) >= 3
+        return (tp[-1] - tp[0]) / (len(tp) - 1), peaks
+
+    res = run(sys)
+    period, peaks = period_and_peaks(res)
+    exact = 4 * math.sqrt((jx + m * l * l) / (m * G * l)) * ellipk(math.sin(theta0 / 2) ** 2)
+    stats = res.integ.stats
+    record_property("period_error", period / exact - 1)
+    record_property("predicted_fraction", stats.predicted_steps / stats.steps)
+    assert period == pytest.approx(exact, rel=1e-4)
+    assert np.max(np.abs(peaks / theta0 - 1)) < 1e-5
+    if output_rate == 250.0:
+        assert stats.predicted_steps > 0.3 * stats.steps
+        period_checked, _ = period_and_peaks(run(replace(sys, solver=replace(sys.solver, output_rate=1000.0))))
+        record_property("period_difference_to_checked_steps", period / period_checked - 1)
+        assert period == pytest.approx(period_checked, rel=2e-6)
+    else:
+        assert stats.predicted_steps == 0
 
 
 def test_base_excitation_transmissibility(record_property) -> None:

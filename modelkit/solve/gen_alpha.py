@@ -146,11 +146,22 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
     Returns the number of steps done (>= 0), or -(steps done + 1) when Newton did not converge in
     max_iter iterations with the present factors (the caller refreshes them and calls again).
     A step that converges but needs slow_iter iterations or more ends the call after it
-    (stats[4] = 1), so that the caller refreshes the factors before they fail.
+    (stats[4] = 1), so that the caller refreshes the factors before they fail; so does the step at
+    which the iterations beyond one per step, counted since the factors were made (stats[7]),
+    reach the allowance stats[8]: the caller sets it to the cost of a refresh in iterations, so
+    that the iterations an ageing matrix costs never exceed what a new one would have cost
+    (the rule of renting skis until their price is spent).
     Newton starts from the linear extrapolation 2 w_n - w_{n-1} of the unknowns (from w_n in the
     first step of a call) and stops when |R| <= tol * max(|R_0|, |Q|), |R| <= LOAD_ROUNDOFF
     |element loads| or |R| <= atol sqrt(n) (atol per row: the caller's round-off floor).
-    stats: [Newton iterations, steps, outputs written, last residual norm, slow-convergence flag].
+    Between output samples a step also ends after a correction whose residual, predicted from the
+    contraction rate theta of the iteration matrix, is within the limit (theta |R_k| <= limit,
+    the test of CVODE: Hindmarsh et al. 2005, ACM TOMS 31, sec. 2.1), without evaluating the
+    residual again; theta is measured wherever a step takes two residuals, so at least at every
+    output sample, whose state is always a checked one. theta = 1 (the caller's value after a
+    refresh of the factors) turns the prediction off until it is measured.
+    stats: [Newton iterations, steps, outputs written, last residual norm, slow-convergence flag,
+    theta, steps ended by the prediction, extra iterations, their allowance].
     """
     l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c = factors
     n = w.shape[0]
@@ -175,6 +186,8 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
         # this function, which doubles its compile time.
         iterations = -1
         limit = 0.0
+        r_before = 0.0
+        output_step = (int(stats[1]) + 1) % out_every == 0
         while True:
             step_residual(t, w, w_n, a, pos, quat, q, u, z, c, h, model, work, scratch, res)
             r = _norm(res)
@@ -184,6 +197,8 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
                 # at the round-off floor of the element loads (a system at rest), or absolutely.
                 limit = max(tol * max(r, _norm(gen)), LOAD_ROUNDOFF * _load_norm(elem_force))
                 iterations = 0
+            else:
+                stats[5] = max(r / r_before, 0.3 * stats[5])
             if r <= limit or r <= atol * math.sqrt(n):
                 break
             if iterations == max_iter or not math.isfinite(r):
@@ -194,11 +209,18 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
             for k in range(n):
                 w[k] -= dw[k]
             iterations += 1
+            r_before = r
+            if not output_step and stats[5] * r <= limit:
+                trial_state(w, w_n, a, pos, quat, q, u, z, c, h, a_new, pos_t, quat_t, q_t, u_t, z_t)
+                stats[6] += 1
+                break
         stats[0] += iterations
         stats[1] += 1
         _store(w_prev, w_n)
         have_prev = True
-        slow = iterations >= slow_iter
+        if iterations > 1:
+            stats[7] += iterations - 1
+        slow = iterations >= slow_iter or stats[7] >= stats[8]
         _store(pos, pos_t)
         _store(quat, quat_t)
         _store(q, q_t)

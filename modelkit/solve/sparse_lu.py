@@ -68,11 +68,12 @@ def _sorted_csr(matrix: sp.spmatrix) -> sp.csr_matrix:
     return m
 
 
-def smallest_entries(matrix: sp.spmatrix, tolerance: float) -> np.ndarray:
+def smallest_entries(matrix: sp.spmatrix, tolerance: float, eligible: np.ndarray | None = None) -> np.ndarray:
     """Mask over the data of the sorted CSR form of `matrix`: in each row the smallest off-diagonal
-    entries whose magnitudes sum to at most tolerance |a_ii|, to be dropped by `lumped`. Matrices
-    of one pattern (the integrator's iteration matrices) share it, so it need not be redone for
-    each.
+    entries whose magnitudes sum to at most tolerance |a_ii|, to be dropped by `lumped`; with
+    `eligible` (a bool per row and column) only among the entries whose row and column are both
+    eligible. Matrices of one pattern (the integrator's iteration matrices) share it, so it need
+    not be redone for each.
 
     For modified Newton the factors need only approximate the iteration matrix: with the dropped
     part dA bounded row-wise by tolerance |a_ii|, the contraction per iteration changes by about
@@ -80,7 +81,10 @@ def smallest_entries(matrix: sp.spmatrix, tolerance: float) -> np.ndarray:
     Phi^T K Phi that are weak against the modal mass) lose most of their fill."""
     m = _sorted_csr(matrix)
     dropped = np.zeros(m.nnz, dtype=np.bool_)
-    _mark_smallest(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, tolerance, dropped)
+    if eligible is None:
+        eligible = np.ones(m.shape[0], dtype=np.bool_)
+    _mark_smallest(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, tolerance,
+                   np.asarray(eligible, dtype=np.bool_), dropped)
     return dropped
 
 
@@ -100,17 +104,20 @@ def lumped(matrix: sp.spmatrix, dropped: np.ndarray) -> sp.csr_matrix:
 
 @nb.njit(**JIT)
 def _mark_smallest(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, tolerance: float,
-                   dropped: np.ndarray) -> None:
+                   eligible: np.ndarray, dropped: np.ndarray) -> None:
     for i in range(indptr.shape[0] - 1):
         lo, hi = indptr[i], indptr[i + 1]
         d = -1
         for k in range(lo, hi):
             if indices[k] == i:
                 d = k
-        if d < 0:
+        if d < 0 or not eligible[i]:
             continue
         size = np.abs(data[lo:hi])
         size[d - lo] = np.inf
+        for k in range(lo, hi):
+            if not eligible[indices[k]]:
+                size[k - lo] = np.inf
         limit = tolerance * abs(data[d])
         total = 0.0
         for k in np.argsort(size):

@@ -56,6 +56,7 @@ class Chunk:
 class Statistics:
     steps: int = 0
     newton_iterations: int = 0
+    predicted_steps: int = 0  # steps that ended on the predicted residual (gen_alpha.integrate)
     jacobian_updates: int = 0
     full_jacobian_updates: int = 0  # of those, with the modal columns of flexible bodies differenced too
     static_iterations: int = 0
@@ -136,12 +137,13 @@ class GenAlpha:
     # diagonal per row (sparse_lu.smallest_entries, lumped), when its full factors hold more than
     # DENSE_FACTORS entries per row (flexible bodies' dense modal blocks; decided at the first
     # factorisation; the entries to drop are chosen at each full refresh and kept for the partial
-    # ones). Measured on the bundled EMU at 60 km/h with frame and housings elastic (238 entries
-    # per row), 0.6 s: L + U 118k (exact) -> 57k -> 33k entries for tolerances 0, 0.01, 0.03, at
-    # 4.1 Newton iterations per step for all three, 8.8 s CPU at 0.03 against 9.1 s at 0.01 (0.1:
-    # 23k entries but 5.1 iterations, 27 s); the rigid ride (27 per row) gains nothing (3.81 ->
-    # 3.96 per step over the whole ride, the same wall time) and keeps its exact matrix, as does a
-    # linear chain (3 per row: one iteration).
+    # ones). Only couplings between modal coordinates are dropped: those of rigid bodies to the
+    # modes of the body they sit on (a shaft's bearings on a housing) are small entry by entry but
+    # act together. Measured on the elastic ride at 3 s (frame and housings elastic, 496 unknowns,
+    # 114k entries; first Newton correction of a fresh matrix): exact factors, L + U 129k entries,
+    # contraction 1e-4; every row sparsified at 0.03: 26k, 0.05; modal couplings only at 0.03: 54k,
+    # 0.0016, so that the ride's steps take one iteration instead of two. The rigid ride (27
+    # entries per row) and a linear chain (3 per row) keep their exact matrix.
     drop_tolerance = 3e-2
     DENSE_FACTORS = 50
     # A refresh after slow convergence differences only the columns of the rigid bodies and
@@ -174,13 +176,30 @@ class GenAlpha:
         self._stiffness_scale = 0.0  # N/m: the largest stiffness on a body row, from the last iteration matrix
         self._matrix: sp.csc_matrix | None = None  # the last iteration matrix for the step h (before sparsifying)
         self._partial_updates = 0  # since the last full one
+        self._loop_seconds = 0.0  # wall time in the compiled step loop
+        self._refresh_seconds = 0.0  # of the last partial refresh of the factors (of the first one until then)
         self._dropped = np.zeros(0, dtype=bool)  # entries of the iteration matrix left out of its factors
+        self._modal_rows = np.zeros(nb6 + a.n_modal + a.n_states, dtype=bool)  # where entries may be dropped
+        self._modal_rows[nb6:nb6 + a.n_modal] = True
 
     def _scratch(self) -> tuple:
         a = self.assembly
         nu = 6 * a.n_bodies + a.n_modal
         return (np.zeros(nu + a.n_states), np.zeros((a.n_bodies, 3)), np.zeros((a.n_bodies, 4)), np.zeros(a.n_modal),
                 np.zeros(nu), np.zeros(a.n_states), np.zeros(nu), np.zeros(a.n_states))
+
+    def _new_factors(self, stats_arr: np.ndarray, *args, **kwargs) -> tuple:
+        """`_factors`, and the step loop's account of new factors (gen_alpha.integrate, stats): the
+        contraction rate not known yet, no extra iterations so far, and as their allowance the
+        cost of a partial refresh (the next one) in Newton iterations of this run."""
+        started = time.perf_counter()
+        factors = self._factors(*args, **kwargs)
+        if kwargs.get("partial") or self._refresh_seconds == 0.0:
+            self._refresh_seconds = time.perf_counter() - started
+        stats_arr[5], stats_arr[7] = 1.0, 0.0
+        iterations = self.stats.newton_iterations
+        stats_arr[8] = self._refresh_seconds / (self._loop_seconds / iterations) if iterations else np.inf
+        return factors
 
     def _factors(self, t, w, a_n, state, work, scratch, graph, h: float | None = None, partial: bool = False) -> tuple:
         """LU factors of the iteration matrix d(step residual)/d(w) at the state, for step h;
@@ -217,7 +236,7 @@ class GenAlpha:
                 self.sparsify = full.l_val.size + full.u_val.size > self.DENSE_FACTORS * matrix.shape[0]
             if self.sparsify:
                 if previous is None:  # the entries to drop, chosen anew at each full refresh
-                    self._dropped = smallest_entries(matrix, self.drop_tolerance)
+                    self._dropped = smallest_entries(matrix, self.drop_tolerance, self._modal_rows)
                 matrix = lumped(matrix, self._dropped)
             if self.ordering is None:
                 factors = factor(matrix, sparsest_ordering(matrix))
@@ -241,7 +260,7 @@ class GenAlpha:
         nb_, nq, nz = a.n_bodies, a.n_modal, a.n_states
         ne, nx = max(len(a.element_paths), 1), max(len(a.excitation_paths), 1)
         work, scratch = a.new_work(), self._scratch()
-        stats_arr = np.zeros(5)
+        stats_arr = np.zeros(9)
 
         def new_buffers() -> list[np.ndarray]:
             # fresh (untouched) buffers for every chunk: handing them out costs no copy
@@ -264,7 +283,7 @@ class GenAlpha:
         acc = w.copy()
         yield self._sample(t, state, w, work)
         graph = build_graph(a)
-        factors = self._factors(t, w, acc, state, work, scratch, graph)
+        factors = self._new_factors(stats_arr, t, w, acc, state, work, scratch, graph)
         n_total = int(round(t_end / self.h))
         done = 0
         fresh = "full"  # the factors were made at the present state ("partial": their rigid-body columns)
@@ -272,15 +291,18 @@ class GenAlpha:
         while done < n_total:
             stats_arr[2] = n_out
             stats_arr[4] = 0.0
+            started = time.perf_counter()
             ret = gen_alpha.integrate(t, n_total - done, self.h, self.c, *state, w, acc, a.model, work,
                                       scratch, factors, self.tol, self._atol(state[0]), self.max_iterations, self.slow_iterations,
                                       self.steps_per_output, *buffers, stats_arr)
+            self._loop_seconds += time.perf_counter() - started
             steps = ret if ret >= 0 else -ret - 1
             done += steps
             t = done * self.h
             n_out = int(stats_arr[2])
             self.stats.steps = int(stats_arr[1])
             self.stats.newton_iterations = int(stats_arr[0])
+            self.stats.predicted_steps = int(stats_arr[6])
             if n_out == chunk_outputs:
                 yield Chunk(*buffers)
                 buffers, n_out = new_buffers(), 0
@@ -291,7 +313,7 @@ class GenAlpha:
             if ret >= 0 or fresh != "full":
                 # slow convergence, or a failure with factors from earlier steps: refresh them
                 partial = fresh == "" and self._partial_updates + 1 < self.FULL_REFRESH
-                factors = self._factors(t, w, acc, state, work, scratch, graph, partial=partial)
+                factors = self._new_factors(stats_arr, t, w, acc, state, work, scratch, graph, partial=partial)
                 fresh = "partial" if partial else "full"
                 continue
             # Newton fails on this step even with fresh factors (a contact closing, a stick-slip
@@ -305,7 +327,7 @@ class GenAlpha:
             t = done * self.h
             if done % self.steps_per_output == 0:
                 yield self._sample(t, state, w, work)
-            factors = self._factors(t, w, acc, state, work, scratch, graph)
+            factors = self._new_factors(stats_arr, t, w, acc, state, work, scratch, graph)
             fresh = "full"
         if n_out:
             yield Chunk(*(b[:n_out] for b in buffers))
@@ -317,7 +339,7 @@ class GenAlpha:
         sub_h, remaining, t_sub = 0.5 * self.h, 2, t
         while remaining:
             self.stats.subdivided_steps += 1
-            factors = self._factors(t_sub, w, acc, state, work, scratch, graph, sub_h)
+            factors = self._new_factors(stats_arr, t_sub, w, acc, state, work, scratch, graph, sub_h)
             stats_arr[1] = 0
             stats_arr[2] = 0
             ret = gen_alpha.integrate(t_sub, remaining, sub_h, self.c, *state, w, acc, a.model, work, scratch,

@@ -36,12 +36,16 @@ import numpy as np
 from modelkit.mbs import bearing_geometry as geo
 from modelkit.mbs.elements.ball_bearing import NO_LOAD, apply_ring_load, ring_motion, ring_total
 from modelkit.mbs.kinematics import BodyStates, Markers
+from modelkit.mbs.ninth_root import ninth_root
 from modelkit.mbs.rotations import JIT
 
 # params columns: Z, D, l, d_m, a, g_r, n_s, k_s, damping, cage ratio, crowning c, cos a, sin a,
 # normal gap g_r cos(a) / 2, radial and axial position of the inner contact line centre
 N_PARAMS = 16
 INTERNAL_STATES = 1  # cage angle, rad, in the seat frame
+# approach below which a slice has no contact (m): keeps zero and subnormal numbers out of
+# ninth_root; such a slice would carry below 1e-330 N
+CONTACT_FLOOR = 1e-300
 
 
 def pack(properties: dict) -> list[float]:
@@ -102,18 +106,18 @@ def ring_load(p: np.ndarray, dx: float, dy: float, dz: float, tx: float, ty: flo
             # lever about the ring centre is lever0 - t and the approach rate rate0 - t tau' along
             # the line, so one roller adds its slices in closed form
             s_q = s_qt = s_k = s_kt = s_ktt = 0.0
-            for k in range(ns):
+            for k in range(ns):  # without branches or calls, so that it vectorises
                 t = t_slice[k]
                 delta = base + slope * t - drop[k]
-                if delta > 0.0:
-                    r9 = delta ** (1.0 / 9.0)
-                    q = ks * delta * r9
-                    kk = (10.0 / 9.0) * ks * r9
-                    s_q += q
-                    s_qt += q * t
-                    s_k += kk
-                    s_kt += kk * t
-                    s_ktt += kk * t * t
+                loaded = delta > CONTACT_FLOOR
+                r9 = ninth_root(delta if loaded else 1.0) if loaded else 0.0
+                q = ks * delta * r9
+                kk = (10.0 / 9.0) * ks * r9
+                s_q += q
+                s_qt += q * t
+                s_k += kk
+                s_kt += kk * t
+                s_ktt += kk * t * t
             if s_k > 0.0:
                 vr = vx * cp + vy * sp
                 rate0 = nr * (vr - pz0 * tau_rate) + nz * (vz + pr0 * tau_rate)
