@@ -12,7 +12,7 @@ swaps:
 solver:
   method: gen-alpha
   t_end: 2 s
-  step: 61.03515625 us  # 1/16384 s: two steps per output sample
+  step: 30.517578125 us  # 1/32768 s, four steps per output sample: frequency error of the integrator -0.3 % at 1 kHz, -1.3 % at 2 kHz (docs/solver-accuracy.md)
   output_rate: 8192 Hz
   rho_inf: 0.8
   initial: rest

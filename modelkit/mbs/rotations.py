@@ -96,6 +96,13 @@ def rotation_exp(tx: float, ty: float, tz: float, out: np.ndarray) -> None:
             out[i, j] = r[3 * i + j]
 
 
+@nb.njit(**JIT)
+def rotation_exps(theta: np.ndarray, out: np.ndarray) -> None:
+    """out[k] = exp(skew(theta[k])) for rotation vectors theta (k, 3), out (k, 3, 3)."""
+    for k in range(theta.shape[0]):
+        rotation_exp(theta[k, 0], theta[k, 1], theta[k, 2], out[k])
+
+
 # 3x3 matrices as 9-tuples (row-major) for kernels: tuples live in registers, while stores into
 # scratch arrays force the compiler to reload every other array (it cannot rule out aliasing).
 @nb.njit(**JIT)

@@ -14,7 +14,7 @@ import numpy as np
 
 from modelkit.kit.globs import path_matches
 from modelkit.mbs import prescribed
-from modelkit.mbs.rotations import rotation_exp
+from modelkit.mbs.rotations import rotation_exps
 from modelkit.mbs.assembly import Assembly
 from modelkit.mbs.families import FAMILIES
 from modelkit.solve.time_integration import Chunk
@@ -74,8 +74,7 @@ def node_marker_motion(plan: SensorPlan, chunk: Chunk) -> tuple[np.ndarray, ...]
     v = chunk.u[:, 6 * b:6 * b + 3] + rot(rel_v)
     a = chunk.w[:, 6 * b:6 * b + 3] + rot(rel_a)
     small = np.zeros((th.shape[0], 3, 3))
-    for k, t in enumerate(th):
-        rotation_exp(t[0], t[1], t[2], small[k])
+    rotation_exps(np.ascontiguousarray(th), small)
     return x, v, a, r @ small, rot(w_b + wr), rot(al_b + ar + np.cross(w_b, wr))
 
 
