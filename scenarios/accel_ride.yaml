@@ -11,9 +11,9 @@ description: >
   i^2, the gear shafts, over r^2) at 0.63 m/s^2 to the motors' corner speed (500 kW / 2.53 kN m:
   54 km/h) at 24.3 s; at 1 MW (minus Davis) the train reaches 99 % of 80 km/h at 38.6 s (the ODE
   m_eff v' = min(F_max, P / v) - R(v)); then the speed loop settles. Measured: 99 % of 80 km/h
-  at 38.7 s; the whole ride 224 s of wall time on 2 cores (178 DOF, 737 280 steps; `/solver` of
+  at 38.7 s; the whole ride 102 s of wall time on 2 cores (178 DOF, 1 474 560 steps; `/solver` of
   the result shows the progress per chunk); with the frame and both housings elastic (`modelkit run
-  accel_ride_elastic_frame --impl '*.housing=elastic'`, 496 DOF) 420 s. Detail studies by swap: accel_ride_elastic_frame,
+  accel_ride_elastic_frame --impl '*.housing=elastic'`, 496 DOF) 243 s. Detail studies by swap: accel_ride_elastic_frame,
   accel_ride_tapered (`base: accel_ride`).
 model: emu
 loadcase: accel_ride_80kmh
@@ -23,7 +23,7 @@ solver:
   method: gen-alpha
   t_end: 45 s  # 80 km/h at about 39 s, then held
   step: 30.517578125 us  # 1/32768 s, four steps per output sample: frequency error of the integrator -0.3 % at 1 kHz, -1.3 % at 2 kHz (docs/solver-accuracy.md)
-  rtol: 1e-3  # Newton: its error is below a tenth of the step's in every band (docs/solver-accuracy.md)
+  rtol: 1e-3  # Newton: adds at most 0.5 dB to a band level, the step's own error is 0.9-1.8 dB above 800 Hz (docs/solver-accuracy.md)
   output_rate: 8192 Hz
   rho_inf: 0.8
   initial: rest  # no static equilibrium: the vehicle is free along x, y and in yaw on the rails (no flange contact or conicity, creep forces need motion) and the rotors sit in their bearing clearance; the preloaded springs start the car close to its static position

@@ -17,7 +17,7 @@ solver:
   method: gen-alpha
   t_end: 10 s
   step: 30.517578125 us  # 1/32768 s, four steps per output sample: frequency error of the integrator -0.3 % at 1 kHz, -1.3 % at 2 kHz (docs/solver-accuracy.md)
-  rtol: 1e-3  # Newton: its error is below a tenth of the step's in every band (docs/solver-accuracy.md)
+  rtol: 1e-3  # Newton: adds at most 0.5 dB to a band level, the step's own error is 0.9-1.8 dB above 800 Hz (docs/solver-accuracy.md)
   output_rate: 8192 Hz
   rho_inf: 0.8
   initial: rest  # as accel_ride: the vehicle is free along the track, the preloaded springs start it close to its static position

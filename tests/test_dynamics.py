@@ -17,6 +17,8 @@ import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
+from modelkit.mbs.system import SolverSettings, System
+
 from dynamics_helpers import (
     body,
     bushing,
@@ -475,6 +477,26 @@ def test_bdf_and_gen_alpha_agree_on_swept_quarter_car(record_property) -> None:
 # ---------------------------------------------------------------------------------------------
 
 
+PENDULUM = (1.0, 0.05, 1e-3)  # mass kg, COM below the joint m, J_x kg m^2
+
+
+def _pendulum(theta0: float, solver: SolverSettings) -> System:
+    """A body hanging from a ball joint (bushing: stiff in translation, free in rotation) with its
+    COM PENDULUM[1] below the joint, released theta0 (rad) from the vertical about x."""
+    m, l, jx = PENDULUM
+    k, c = 1e7, 600.0
+    return system([body("bob", m, com=(0, 0, -l), inertia=diag(jx, 2e-3, 3e-3), rotation=rot_x(theta0))],
+                  [marker("pivot", "ground"), marker("bob.eye", "bob")],
+                  [bushing("joint", "pivot", "bob.eye", (k, k, k, 0, 0, 0), (c, c, c, 0, 0, 0))],
+                  gravity=(0, 0, -G), solver=solver)
+
+
+def _swing_angle(res) -> np.ndarray:
+    """Rotation about x of the pendulum's body axis z (rad)."""
+    axis = quat_to_matrix(res.quat[:, 0])[:, :, 2]
+    return np.arctan2(axis[:, 1], axis[:, 2])
+
+
 def test_physical_pendulum_on_ball_joint(record_property) -> None:
     """Body hanging from a ball joint (bushing: stiff in translation, free in rotation) with its
     COM l = 0.05 m below the joint, released 0.02 rad from the vertical about x.
@@ -484,16 +506,10 @@ def test_physical_pendulum_on_ball_joint(record_property) -> None:
     (m g / k = 1e-6 m against l) 2e-5. Exercises a marker away from the COM (force -> r x F torque)
     and gravity. Tolerance 0.5 %.
     """
-    m, l, jx = 1.0, 0.05, 1e-3
+    m, l, jx = PENDULUM
     theta0 = 0.02
-    k, c = 1e7, 600.0
-    sys = system([body("bob", m, com=(0, 0, -l), inertia=diag(jx, 2e-3, 3e-3), rotation=rot_x(theta0))],
-                 [marker("pivot", "ground"), marker("bob.eye", "bob")],
-                 [bushing("joint", "pivot", "bob.eye", (k, k, k, 0, 0, 0), (c, c, c, 0, 0, 0))],
-                 gravity=(0, 0, -G), solver=settings(t_end=2.5, step=2e-4, output_rate=1000.0))
-    res = run(sys)
-    axis = quat_to_matrix(res.quat[:, 0])[:, :, 2]
-    angle = np.arctan2(axis[:, 1], axis[:, 2])  # rotation about x of the body axis z
+    res = run(_pendulum(theta0, settings(t_end=2.5, step=2e-4, output_rate=1000.0)))
+    angle = _swing_angle(res)
     tp, _ = _peaks(res.t, angle)
     f_measured = (len(tp) - 1) / (tp[-1] - tp[0])
     f_exact = math.sqrt(m * G * l / (jx + m * l * l)) / (2 * math.pi)
@@ -520,16 +536,12 @@ def test_large_swing_pendulum_period_with_predicted_newton_convergence(output_ra
     """
     from scipy.special import ellipk
 
-    m, l, jx = 1.0, 0.05, 1e-3
+    m, l, jx = PENDULUM
     theta0 = 1.5
-    k, c = 1e7, 600.0
-    sys = system([body("bob", m, com=(0, 0, -l), inertia=diag(jx, 2e-3, 3e-3), rotation=rot_x(theta0))],
-                 [marker("pivot", "ground"), marker("bob.eye", "bob")],
-                 [bushing("joint", "pivot", "bob.eye", (k, k, k, 0, 0, 0), (c, c, c, 0, 0, 0))],
-                 gravity=(0, 0, -G), solver=settings(t_end=2.2, step=1e-3, output_rate=output_rate, rtol=1e-6))
+    sys = _pendulum(theta0, settings(t_end=2.2, step=1e-3, output_rate=output_rate, rtol=1e-6))
 
     def period_and_peaks(res) -> tuple[float, np.ndarray]:
-        tp, peaks = _peaks(res.t, np.arctan2(*quat_to_matrix(res.quat[:, 0])[:, 1:3, 2].T))
+        tp, peaks = _peaks(res.t, _swing_angle(res))
         assert len(tp) >= 3
         return (tp[-1] - tp[0]) / (len(tp) - 1), peaks
 

@@ -76,3 +76,22 @@ def test_modified_newton_with_the_sparsified_matrix_converges_to_the_exact_solut
         x -= dx
     assert np.allclose(x, np.linalg.solve(a.toarray(), b), rtol=1e-10)
     assert norms[2] / norms[1] < 0.05  # contraction near the drop tolerance, far below 1
+
+
+def test_entries_outside_the_eligible_rows_and_columns_are_kept() -> None:
+    # The integrator drops only couplings among modal coordinates: every entry of a row or a
+    # column that is not eligible stays, and among the eligible ones the row budget still holds.
+    a, tol = _matrix(seed=11), 0.5
+    eligible = np.zeros(a.shape[0], dtype=bool)
+    eligible[20:60] = True
+    s = lumped(a, smallest_entries(a, tol, eligible)).toarray()
+    dense = a.toarray()
+    gone = (s == 0.0) & (dense != 0.0)
+    assert gone.any()
+    rows, cols = np.nonzero(gone)
+    assert eligible[rows].all() and eligible[cols].all()
+    assert np.array_equal(s[~eligible], dense[~eligible]) and np.array_equal(s[:, ~eligible], dense[:, ~eligible])
+    dropped = np.where(gone, np.abs(dense), 0.0).sum(axis=1)
+    assert np.all(dropped <= tol * np.abs(np.diag(dense)) + 1e-12)
+    # the same tolerance without the restriction drops more
+    assert smallest_entries(a, tol).sum() > smallest_entries(a, tol, eligible).sum()
