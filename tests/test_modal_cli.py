@@ -40,6 +40,26 @@ def test_modal_writes_modes_and_plots(cli: Cli, tmp_path: Path):
         assert png.stat().st_size > 10_000, suffix
 
 
+def test_modal_of_a_spinning_drive_unit_has_the_whirl_column(cli: Cli, tmp_path: Path):
+    # The Quickstart's drive unit at 1000 rpm of the output: the motor rotor spins fastest
+    # (the gear ratio 62 / 25 x 56 / 23 = 6.04 of models/drive_unit.yaml less the slip), the
+    # table names it with its speed and gets a whirl column that /modes/whirl holds per mode.
+    out = tmp_path / "spinning.modes.h5"
+    result = cli("modal", "quickstart", "--at", "speed=1000 rpm", "--fmax", "300 Hz", "--out", str(out))
+    assert result.exit_code == 0, result.output
+    text = " ".join(result.output.split())
+    assert "whirl of unit.motor.rotor at" in text and "frequencies seen from the ground" in text
+    with h5py.File(out) as f:
+        g = f["modes"]
+        whirl = g["whirl"][:]
+        assert g.attrs["spinning_body"] == "unit.motor.rotor"
+        assert 5500 < g.attrs["spin_speed"] * 30 / np.pi < 6040  # rpm: 6038 x (1 - slip)
+        assert whirl.shape == g["frequencies"].shape and set(whirl.tolist()) <= {-1, 0, 1}
+    rows = [line for line in result.output.splitlines() if line.startswith("│ ") and "Hz" not in line]
+    words = {1: "forward", -1: "backward", 0: "-"}
+    assert [row.split("│")[-2].strip() for row in rows] == [words[int(w)] for w in whirl]
+
+
 @pytest.mark.parametrize("args, message", [
     (["quickstart", "--at", "speed=60"], "--at: speed: '60' needs a unit"),
     (["quickstart", "--at", "rest"], "--at: 'rest' must be 'static', 'speed=<speed>'"),
