@@ -406,7 +406,8 @@ def profile(mk: dict, repeats: int = 20000) -> dict:
     buffers = [np.empty(steps), np.empty((steps, nb_, 3)), np.empty((steps, nb_, 4)), np.empty((steps, nq)),
                np.empty((steps, 6 * nb_ + nq)), np.empty((steps, 6 * nb_ + nq + nz)), np.empty((steps, nz)),
                np.empty((steps, ne, 3)), np.empty((steps, ne, 3)), np.empty((steps, nx))]
-    stats = np.zeros(5)
+    stats = np.zeros(9)
+    stats[5], stats[8] = 1.0, np.inf  # contraction rate unknown, no refresh allowance (gen_alpha.integrate)
     gen_alpha.integrate(0.0, 0, g.h, g.c, *state, w, acc, model, work, scratch, factors, g.tol, g.atol,
                         g.max_iterations, 1, *buffers, stats)  # compiled already; no step
     t0 = time.perf_counter()

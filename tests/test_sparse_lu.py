@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from modelkit.solve.sparse_lu import factor, lumped, smallest_entries, solve
+from modelkit.solve.sparse_lu import column_update, factor, lumped, smallest_entries, solve, solve_columns
 
 
 def sparsified(matrix: sp.spmatrix, tolerance: float) -> sp.csr_matrix:
@@ -95,3 +95,27 @@ def test_entries_outside_the_eligible_rows_and_columns_are_kept() -> None:
     assert np.all(dropped <= tol * np.abs(np.diag(dense)) + 1e-12)
     # the same tolerance without the restriction drops more
     assert smallest_entries(a, tol).sum() > smallest_entries(a, tol, eligible).sum()
+
+
+def test_column_update_solves_the_matrix_with_the_new_columns() -> None:
+    # Woodbury (e.g. Golub & Van Loan, Matrix Computations, 4th ed., 2.1.4): with the factors of
+    # A, Z = A^-1 dU and (I + E^T Z)^-1, x = A^-1 b becomes (A + dU E^T)^-1 b, A with k columns
+    # replaced; against a dense solve of the updated matrix.
+    a = _matrix(seed=21)
+    n = a.shape[0]
+    rng = np.random.default_rng(2)
+    cols = np.array([3, 17, 18, 40, 61], dtype=np.int64)
+    new_cols = a.toarray()[:, cols] + rng.normal(scale=2.0, size=(n, cols.size))
+    updated = a.toarray()
+    updated[:, cols] = new_cols
+    factors = factor(a).arrays()
+    change = np.ascontiguousarray(new_cols - a.toarray()[:, cols])
+    z = np.zeros_like(change)
+    solve_columns(*factors, change, z)
+    capacitance_inv = np.linalg.inv(np.eye(cols.size) + z[cols, :])
+    b = rng.normal(size=n)
+    x, tmp = np.zeros(n), np.zeros(n)
+    solve(*factors, b, x, tmp)
+    column_update(cols, z, capacitance_inv, x, np.zeros(cols.size), np.zeros(cols.size))
+    assert np.allclose(x, np.linalg.solve(updated, b), rtol=1e-10, atol=1e-12)
+    assert not np.allclose(np.linalg.solve(a.toarray(), b), np.linalg.solve(updated, b), rtol=1e-3)

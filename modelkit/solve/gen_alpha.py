@@ -21,7 +21,7 @@ import numpy as np
 from modelkit.mbs.flexible import mass_times
 from modelkit.mbs.forces import Model, Work, evaluate
 from modelkit.mbs.rotations import JIT, quat_rotate_increment
-from modelkit.solve.sparse_lu import solve as lu_solve
+from modelkit.solve.sparse_lu import column_update, solve as lu_solve
 
 
 def coefficients(rho_inf: float) -> np.ndarray:
@@ -154,6 +154,9 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
     Newton starts from the linear extrapolation 2 w_n - w_{n-1} of the unknowns (from w_n in the
     first step of a call) and stops when |R| <= tol * max(|R_0|, |Q|), |R| <= LOAD_ROUNDOFF
     |element loads| or |R| <= atol sqrt(n) (atol per row: the caller's round-off floor).
+    factors: the LU arrays of the iteration matrix (sparse_lu.Factors.arrays), then the columns,
+    Z and inverse capacitance matrix of a low-rank update of those columns (sparse_lu.column_update;
+    no columns: none).
     Between output samples a step also ends after a correction whose residual, predicted from the
     contraction rate theta of the iteration matrix, is within the limit (theta |R_k| <= limit,
     the test of CVODE: Hindmarsh et al. 2005, ACM TOMS 31, sec. 2.1), without evaluating the
@@ -163,8 +166,9 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
     stats: [Newton iterations, steps, outputs written, last residual norm, slow-convergence flag,
     theta, steps ended by the prediction, extra iterations, their allowance].
     """
-    l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c = factors
+    l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c, columns, z_update, capacitance_inv = factors
     n = w.shape[0]
+    y_update, s_update = np.zeros(columns.shape[0]), np.zeros(columns.shape[0])
     # pos, quat, u, z and a hold the state at t_n during a step and are only overwritten once the
     # step has converged, so a failed step leaves them (and w, restored from w_n) at t_n.
     w_n = w.copy()
@@ -206,6 +210,8 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
                 stats[3] = r
                 return -(step + 1)
             lu_solve(l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c, res, dw, tmp)
+            if columns.shape[0]:
+                column_update(columns, z_update, capacitance_inv, dw, y_update, s_update)
             for k in range(n):
                 w[k] -= dw[k]
             iterations += 1

@@ -21,14 +21,16 @@ from modelkit.mbs.assembly import Assembly
 
 @dataclass
 class Graph:
-    """Columns and closed neighbourhoods of the nodes, and their colours: of all nodes, and of
-    the nodes other than flexible bodies (`rigid_colours`, for a refresh that keeps the columns
-    of the modal coordinates)."""
+    """Columns and closed neighbourhoods of the nodes, and their colours: of all nodes, of the
+    nodes other than flexible bodies (`rigid_colours`, for a refresh that keeps the columns of the
+    modal coordinates), and of the rigid bodies that carry gear meshes or rolling bearings
+    (`varying_colours`: their columns change within a revolution)."""
 
     columns: list[np.ndarray]
     neighbourhood: list[list[int]]
     colours: list[list[int]]
     rigid_colours: list[list[int]]
+    varying_colours: list[list[int]]
     n: int
     rows: list[np.ndarray] = field(init=False)  # rows that see the columns of each node, ascending
     indptr: np.ndarray = field(init=False)  # the Jacobian's CSC pattern: column c has the rows of its node
@@ -42,6 +44,11 @@ class Graph:
         counts = np.array([self.rows[v].size for v in node_of], dtype=np.int64)
         self.indptr = np.concatenate([[0], np.cumsum(counts)])
         self.indices = np.concatenate([self.rows[v] for v in node_of]) if self.n else np.zeros(0, dtype=np.int64)
+
+
+# element families whose stiffness changes within a revolution of their shafts: the mesh
+# stiffness with the tooth contacts, the rolling elements' load zone with the cage angle
+VARYING_FAMILIES = ("gear_mesh", "ball_bearing", "roller_bearing")
 
 
 def _colour(nodes: list[int], adjacency: list[set[int]]) -> list[list[int]]:
@@ -84,13 +91,15 @@ def build_graph(assembly: Assembly) -> Graph:
     neighbourhood = [sorted({v, *adjacency[v]}) for v in range(nb_ + nz)]
     flexible = {int(b) for b in assembly.flexible.body}
     rigid = [v for v in range(nb_ + nz) if v not in flexible]
+    varying = sorted({b for family, ends in zip(assembly.element_families, assembly.element_bodies)
+                      if family in VARYING_FAMILIES for b in ends if 0 <= b < nb_ and b not in flexible})
     return Graph(columns, neighbourhood, _colour(list(range(nb_ + nz)), adjacency), _colour(rigid, adjacency),
-                 first_state + nz)
+                 _colour(varying, adjacency), first_state + nz)
 
 
 def finite_difference(graph: Graph, x: np.ndarray, f: Callable[[np.ndarray, np.ndarray], None],
                       relative_step: float = 1e-6, central: bool = False, minimum_step: float = 1.0,
-                      previous: sp.csc_matrix | None = None) -> sp.csc_matrix:
+                      previous: sp.csc_matrix | None = None, colours: list[list[int]] | None = None) -> sp.csc_matrix:
     """Jacobian of f (called as f(x, out)) at x: one evaluation per colour and column slot, two
     when `central` (error of order step^2 instead of step, for an iteration matrix that lets
     modified Newton converge in one iteration on linear problems). The step of column c is
@@ -100,9 +109,10 @@ def finite_difference(graph: Graph, x: np.ndarray, f: Callable[[np.ndarray, np.n
     factorisation can reuse an ordering. With `previous` (an earlier result of this function for
     the same graph), only the columns of the nodes other than flexible bodies are differenced and
     the modal columns are taken from `previous`: a few dozen evaluations instead of one per modal
-    coordinate."""
+    coordinate; with `colours` too (e.g. `graph.varying_colours`), only the columns of their nodes."""
     n = graph.n
-    colours = graph.colours if previous is None else graph.rigid_colours
+    if colours is None:
+        colours = graph.colours if previous is None else graph.rigid_colours
     f0 = np.zeros(n)
     f(x, f0)
     fp = np.zeros(n)

@@ -149,6 +149,41 @@ def factor(matrix: sp.spmatrix, ordering: str | np.ndarray = "COLAMD") -> Factor
 
 
 @nb.njit(**JIT)
+def solve_columns(l_ptr: np.ndarray, l_idx: np.ndarray, l_val: np.ndarray, u_ptr: np.ndarray, u_idx: np.ndarray,
+                  u_val: np.ndarray, perm_r: np.ndarray, perm_c: np.ndarray, b: np.ndarray, x: np.ndarray) -> None:
+    """x[:, j] = A^-1 b[:, j] for every column of b (n, k) with the factors of A."""
+    n, k = b.shape
+    col, out, tmp = np.empty(n), np.empty(n), np.empty(n)
+    for j in range(k):
+        for i in range(n):
+            col[i] = b[i, j]
+        solve(l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c, col, out, tmp)
+        for i in range(n):
+            x[i, j] = out[i]
+
+
+@nb.njit(**JIT)
+def column_update(columns: np.ndarray, z: np.ndarray, capacitance_inv: np.ndarray, x: np.ndarray, y: np.ndarray,
+                  s: np.ndarray) -> None:
+    """x <- (A + dU E^T)^-1 b from x = A^-1 b, for new values dU (n, k) of the columns `columns` of
+    A (E their unit vectors): Woodbury, (A + dU E^T)^-1 = A^-1 - Z (I + E^T Z)^-1 E^T A^-1 with
+    Z = A^-1 dU and capacitance_inv = (I + E^T Z)^-1; y and s are scratch of length k."""
+    k = columns.shape[0]
+    for i in range(k):
+        y[i] = x[columns[i]]
+    for i in range(k):
+        total = 0.0
+        for j in range(k):
+            total += capacitance_inv[i, j] * y[j]
+        s[i] = total
+    for r in range(x.shape[0]):
+        total = 0.0
+        for i in range(k):
+            total += z[r, i] * s[i]
+        x[r] -= total
+
+
+@nb.njit(**JIT)
 def solve(l_ptr: np.ndarray, l_idx: np.ndarray, l_val: np.ndarray, u_ptr: np.ndarray, u_idx: np.ndarray,
           u_val: np.ndarray, perm_r: np.ndarray, perm_c: np.ndarray, b: np.ndarray, x: np.ndarray,
           tmp: np.ndarray) -> None:

@@ -23,8 +23,13 @@ from modelkit.mbs.system import SolverSettings
 from modelkit.solve import gen_alpha
 from modelkit.solve.gen_alpha import POSITION_ROUNDOFF
 from modelkit.solve.jacobian import build_graph, finite_difference
-from modelkit.solve.sparse_lu import factor, lumped, smallest_entries, sparsest_ordering
+from modelkit.solve.sparse_lu import factor, lumped, smallest_entries, solve_columns, sparsest_ordering
 from modelkit.solve.static import static_equilibrium
+
+
+def no_update(n: int) -> tuple:
+    """The column-update part of gen_alpha.integrate's factors for factors without an update."""
+    return np.zeros(0, dtype=np.int64), np.zeros((n, 0)), np.zeros((0, 0))
 
 
 class SolverFailure(RuntimeError):
@@ -152,6 +157,10 @@ class GenAlpha:
     # evaluations instead of one per modal coordinate. Every FULL_REFRESH-th refresh, after a
     # failure with partly fresh factors and for substeps, all columns are differenced.
     FULL_REFRESH = 10
+    # Between those refreshes, up to COLUMN_UPDATES updates of only the columns of the bodies that
+    # carry gear meshes and rolling bearings (`_column_update`: a third of a partial refresh's
+    # cost), where the matrix ages fastest (docs/solver-accuracy.md).
+    COLUMN_UPDATES = 8
 
     def __init__(self, assembly: Assembly, settings: SolverSettings, newton_atol: float = 1e-10) -> None:
         self.assembly = assembly
@@ -177,7 +186,11 @@ class GenAlpha:
         self._matrix: sp.csc_matrix | None = None  # the last iteration matrix for the step h (before sparsifying)
         self._partial_updates = 0  # since the last full one
         self._loop_seconds = 0.0  # wall time in the compiled step loop
-        self._refresh_seconds = 0.0  # of the last partial refresh of the factors (of the first one until then)
+        self._refresh_seconds: dict[str, float] = {}  # wall time of the last refresh of each kind
+        self._column_updates = 0  # since the last refresh of the whole matrix
+        self._varying_columns = np.zeros(0, dtype=np.int64)  # of the bodies with gear meshes and rolling bearings
+        self._lu: tuple = ()  # LU arrays of the last factored matrix for the step h, and that matrix
+        self._factored: sp.csc_matrix | None = None
         self._dropped = np.zeros(0, dtype=bool)  # entries of the iteration matrix left out of its factors
         self._modal_rows = np.zeros(nb6 + a.n_modal + a.n_states, dtype=bool)  # where entries may be dropped
         self._modal_rows[nb6:nb6 + a.n_modal] = True
@@ -188,24 +201,30 @@ class GenAlpha:
         return (np.zeros(nu + a.n_states), np.zeros((a.n_bodies, 3)), np.zeros((a.n_bodies, 4)), np.zeros(a.n_modal),
                 np.zeros(nu), np.zeros(a.n_states), np.zeros(nu), np.zeros(a.n_states))
 
-    def _new_factors(self, stats_arr: np.ndarray, *args, **kwargs) -> tuple:
-        """`_factors`, and the step loop's account of new factors (gen_alpha.integrate, stats): the
-        contraction rate not known yet, no extra iterations so far, and as their allowance the
-        cost of a partial refresh (the next one) in Newton iterations of this run."""
+    def _new_factors(self, stats_arr: np.ndarray, kind: str, *args, **kwargs) -> tuple:
+        """New factors (`kind`: "columns" - `_column_update` -, "partial" or "full" - `_factors`),
+        and the step loop's account of them (gen_alpha.integrate, stats): the contraction rate not
+        known yet, no extra iterations so far, and as their allowance the cost of the next
+        refresh in Newton iterations of this run."""
         started = time.perf_counter()
-        factors = self._factors(*args, **kwargs)
-        if kwargs.get("partial") or self._refresh_seconds == 0.0:
-            self._refresh_seconds = time.perf_counter() - started
+        factors = self._column_update(*args) if kind == "columns" else self._factors(*args, partial=kind == "partial", **kwargs)
+        self._refresh_seconds[kind] = time.perf_counter() - started
+        self._column_updates = self._column_updates + 1 if kind == "columns" else 0
         stats_arr[5], stats_arr[7] = 1.0, 0.0
+        cost = self._refresh_seconds.get(self._next_refresh(), self._refresh_seconds[kind])
         iterations = self.stats.newton_iterations
-        stats_arr[8] = self._refresh_seconds / (self._loop_seconds / iterations) if iterations else np.inf
+        stats_arr[8] = cost / (self._loop_seconds / iterations) if iterations else np.inf
         return factors
 
-    def _factors(self, t, w, a_n, state, work, scratch, graph, h: float | None = None, partial: bool = False) -> tuple:
-        """LU factors of the iteration matrix d(step residual)/d(w) at the state, for step h;
-        `partial`: keep the modal columns of the last matrix for the step h (FULL_REFRESH)."""
-        h = self.h if h is None else h
-        previous = self._matrix if partial and h == self.h and graph.rigid_colours != graph.colours else None
+    def _next_refresh(self) -> str:
+        """The kind of refresh that slow convergence calls for next."""
+        if self._varying_columns.size and self._column_updates < self.COLUMN_UPDATES:
+            return "columns"
+        return "partial" if self._partial_updates + 1 < self.FULL_REFRESH else "full"
+
+    def _residual(self, t, w, a_n, state, work, scratch, h: float):
+        """The step residual as a function of the unknowns (f(x, out)) and the smallest finite-
+        difference step of the iteration matrix."""
         c, model = self.c, self.assembly.model
         w_n = w.copy()
         pos, quat, q, u, z = state
@@ -216,9 +235,31 @@ class GenAlpha:
         # Perturb the accelerations so that positions move by about 1e-8 m (h^2 beta c dw): small
         # against any deformation, large against round-off of the forces.
         alpha_m, alpha_f, _, beta = self.c
-        step = 1e-8 / (h * h * beta * (1.0 - alpha_f) / (1.0 - alpha_m))
+        return f, 1e-8 / (h * h * beta * (1.0 - alpha_f) / (1.0 - alpha_m)) * 1e6
+
+    def _column_update(self, t, w, a_n, state, work, scratch, graph) -> tuple:
+        """The factors of the last refresh with a low-rank update of the columns of the bodies that
+        carry gear meshes and rolling bearings, differenced anew at the state (sparse_lu.column_update):
+        their stiffness changes within a revolution, the rest of the matrix ages slowly."""
+        f, minimum_step = self._residual(t, w, a_n, state, work, scratch, self.h)
         matrix = finite_difference(graph, w, f, relative_step=1e-6, central=self.central_differences,
-                                   minimum_step=step * 1e6, previous=previous)
+                                   minimum_step=minimum_step, previous=self._matrix, colours=graph.varying_colours)
+        self.stats.jacobian_updates += 1
+        cols = self._varying_columns
+        change = np.ascontiguousarray((matrix[:, cols] - self._factored[:, cols]).toarray())
+        z = np.zeros_like(change)
+        solve_columns(*self._lu, change, z)
+        return (*self._lu, cols, z, np.linalg.inv(np.eye(cols.size) + z[cols, :]))
+
+    def _factors(self, t, w, a_n, state, work, scratch, graph, h: float | None = None, partial: bool = False) -> tuple:
+        """LU factors of the iteration matrix d(step residual)/d(w) at the state, for step h;
+        `partial`: keep the modal columns of the last matrix for the step h (FULL_REFRESH)."""
+        h = self.h if h is None else h
+        previous = self._matrix if partial and h == self.h and graph.rigid_colours != graph.colours else None
+        f, minimum_step = self._residual(t, w, a_n, state, work, scratch, h)
+        alpha_m, alpha_f, _, beta = self.c
+        matrix = finite_difference(graph, w, f, relative_step=1e-6, central=self.central_differences,
+                                   minimum_step=minimum_step, previous=previous)
         self.stats.jacobian_updates += 1
         if previous is None:
             self.stats.full_jacobian_updates += 1
@@ -241,11 +282,15 @@ class GenAlpha:
             if self.ordering is None:
                 factors = factor(matrix, sparsest_ordering(matrix))
                 self.ordering = factors.perm_c  # the column permutation serves the whole run
-                return factors.arrays()
-            return factor(matrix, self.ordering).arrays()
+            else:
+                factors = factor(matrix, self.ordering)
         except RuntimeError as exc:
             raise SolverFailure(f"the iteration matrix is singular at t = {t:.6g} s ({exc}); a body may have "
                                 "zero mass or inertia", t) from None
+        arrays = factors.arrays()
+        if h == self.h:  # the base of later column updates
+            self._lu, self._factored = arrays, sp.csc_matrix(matrix)
+        return (*arrays, *no_update(matrix.shape[0]))
 
     def _atol(self, pos: np.ndarray) -> float:
         """Absolute Newton tolerance per row: the given one, or the round-off of the forces of the
@@ -274,7 +319,7 @@ class GenAlpha:
         state = (a.pos0.copy(), a.quat0.copy(), a.q0, a.u0.copy(), a.z0.copy())
         w = consistent_accelerations(a, 0.0, *state, work)  # compiles the force kernels
         gen_alpha.integrate(0.0, 0, self.h, self.c, *state, w, w.copy(), a.model, work, scratch,
-                            factor(sp.eye(w.shape[0], format="csc")).arrays(), self.tol, self.atol,
+                            (*factor(sp.eye(w.shape[0], format="csc")).arrays(), *no_update(w.shape[0])), self.tol, self.atol,
                             self.max_iterations, self.slow_iterations, self.steps_per_output, *buffers, stats_arr)
         self.stats.compile_time = time.perf_counter() - compile_start
         state = initial_state(a, self.settings, self.stats)
@@ -283,7 +328,9 @@ class GenAlpha:
         acc = w.copy()
         yield self._sample(t, state, w, work)
         graph = build_graph(a)
-        factors = self._new_factors(stats_arr, t, w, acc, state, work, scratch, graph)
+        self._varying_columns = (np.concatenate([graph.columns[v] for group in graph.varying_colours for v in group])
+                                 if graph.varying_colours else np.zeros(0, dtype=np.int64))
+        factors = self._new_factors(stats_arr, "full", t, w, acc, state, work, scratch, graph)
         n_total = int(round(t_end / self.h))
         done = 0
         fresh = "full"  # the factors were made at the present state ("partial": their rigid-body columns)
@@ -311,10 +358,11 @@ class GenAlpha:
             if ret >= 0 and not stats_arr[4]:
                 continue
             if ret >= 0 or fresh != "full":
-                # slow convergence, or a failure with factors from earlier steps: refresh them
-                partial = fresh == "" and self._partial_updates + 1 < self.FULL_REFRESH
-                factors = self._new_factors(stats_arr, t, w, acc, state, work, scratch, graph, partial=partial)
-                fresh = "partial" if partial else "full"
+                # slow convergence, or a failure with factors from earlier steps: refresh them (a
+                # failure right after a column update or a partial refresh: all columns)
+                kind = self._next_refresh() if fresh == "" else "full"
+                factors = self._new_factors(stats_arr, kind, t, w, acc, state, work, scratch, graph)
+                fresh = kind
                 continue
             # Newton fails on this step even with fresh factors (a contact closing, a stick-slip
             # transition): take it in halves, quarters, ... down to 1/64 of the step (the samples
@@ -327,7 +375,7 @@ class GenAlpha:
             t = done * self.h
             if done % self.steps_per_output == 0:
                 yield self._sample(t, state, w, work)
-            factors = self._new_factors(stats_arr, t, w, acc, state, work, scratch, graph)
+            factors = self._new_factors(stats_arr, "full", t, w, acc, state, work, scratch, graph)
             fresh = "full"
         if n_out:
             yield Chunk(*(b[:n_out] for b in buffers))
@@ -339,7 +387,7 @@ class GenAlpha:
         sub_h, remaining, t_sub = 0.5 * self.h, 2, t
         while remaining:
             self.stats.subdivided_steps += 1
-            factors = self._new_factors(stats_arr, t_sub, w, acc, state, work, scratch, graph, sub_h)
+            factors = self._new_factors(stats_arr, "full", t_sub, w, acc, state, work, scratch, graph, sub_h)
             stats_arr[1] = 0
             stats_arr[2] = 0
             ret = gen_alpha.integrate(t_sub, remaining, sub_h, self.c, *state, w, acc, a.model, work, scratch,
