@@ -380,6 +380,7 @@ def profile(mk: dict, repeats: int = 20000) -> dict:
     """Where modelkit's time goes, per call inside compiled code (us): the step residual (trial
     state, all forces, M w) and its parts, the triangular solves; the iteration matrix (ms); and
     the compiled step loop alone with the run's Newton iterations."""
+    from modelkit.mbs.forces import N_VALUES
     from modelkit.solve import gen_alpha
     from modelkit.solve.jacobian import build_graph
     from modelkit.solve.time_integration import GenAlpha, consistent_accelerations
@@ -405,14 +406,13 @@ def profile(mk: dict, repeats: int = 20000) -> dict:
     ne, nx = max(len(a.element_paths), 1), max(len(a.excitation_paths), 1)
     buffers = [np.empty(steps), np.empty((steps, nb_, 3)), np.empty((steps, nb_, 4)), np.empty((steps, nq)),
                np.empty((steps, 6 * nb_ + nq)), np.empty((steps, 6 * nb_ + nq + nz)), np.empty((steps, nz)),
-               np.empty((steps, ne, 3)), np.empty((steps, ne, 3)), np.empty((steps, nx))]
-    stats = np.zeros(9)
-    stats[5], stats[8] = 1.0, np.inf  # contraction rate unknown, no refresh allowance (gen_alpha.integrate)
+               np.empty((steps, ne, 3)), np.empty((steps, ne, 3)), np.empty((steps, ne, N_VALUES)), np.empty((steps, nx))]
+    stats = gen_alpha.new_stats()
     gen_alpha.integrate(0.0, 0, g.h, g.c, *state, w, acc, model, work, scratch, factors, g.tol, g.atol,
-                        g.max_iterations, 1, *buffers, stats)  # compiled already; no step
+                        g.max_iterations, g.slow_iterations, 1, *buffers, stats)  # compiled already; no step
     t0 = time.perf_counter()
     gen_alpha.integrate(0.0, steps, g.h, g.c, *state, w, acc, model, work, scratch, factors, g.tol, g.atol,
-                        g.max_iterations, 1, *buffers, stats)
+                        g.max_iterations, g.slow_iterations, 1, *buffers, stats)
     loop = time.perf_counter() - t0
     done = max(stats[1], 1)
     res["loop_us_per_step"] = loop / done * 1e6
@@ -431,7 +431,7 @@ def profile(mk: dict, repeats: int = 20000) -> dict:
         "excitations": lambda k: rep["excitations_k"](k, t, model, work),
         "ffrf_forces": lambda k: rep["ffrf_forces_k"](k, flex, q, u, model.gravity, work.bodies, gen),
         "mass_times": lambda k: rep["mass_k"](k, flex, q, work.bodies.rot, w, out, 6 * nb_),
-        "lu_solve": lambda k: rep["solve_k"](k, factors, out.copy(), np.zeros(n), np.zeros(n)),
+        "lu_solve": lambda k: rep["solve_k"](k, factors[:8], out.copy(), np.zeros(n), np.zeros(n)),  # the LU arrays
     }
     for name, fn in calls.items():
         fn(1)  # compile

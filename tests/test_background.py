@@ -10,16 +10,17 @@ import pytest
 from modelkit.background import produced_in_background
 
 
+def _counted(n: int, made: list[int]):
+    """0 .. n-1, each appended to `made` when it is produced."""
+    for k in range(n):
+        made.append(k)
+        yield k
+
+
 def test_items_arrive_in_order_and_the_producer_works_ahead() -> None:
     made: list[int] = []
-
-    def items():
-        for k in range(50):
-            made.append(k)
-            yield k
-
     got = []
-    for item in produced_in_background(items(), depth=3):
+    for item in produced_in_background(_counted(50, made), depth=3):
         if item == 0:
             time.sleep(0.2)  # the producer fills the buffer meanwhile, but no further than its depth
             assert 3 <= len(made) <= 5
@@ -42,13 +43,7 @@ def test_an_error_of_the_producer_is_raised_after_the_items_before_it() -> None:
 
 def test_the_producer_stops_when_the_consumer_stops() -> None:
     made: list[int] = []
-
-    def items():
-        for k in range(10_000):
-            made.append(k)
-            yield k
-
-    stream = produced_in_background(items(), depth=2)
+    stream = produced_in_background(_counted(10_000, made), depth=2)
     assert next(stream) == 0
     stream.close()  # as a `for` loop does on an exception of its body
     count = len(made)

@@ -33,6 +33,14 @@ def coefficients(rho_inf: float) -> np.ndarray:
     return np.array([alpha_m, alpha_f, gamma, beta])
 
 
+def new_stats() -> np.ndarray:
+    """The `stats` array of `integrate` before the first call: nothing counted, the contraction
+    rate not known (theta = 1), no allowance of extra iterations set (infinite)."""
+    stats = np.zeros(9)
+    stats[5], stats[8] = 1.0, np.inf
+    return stats
+
+
 @nb.njit(**JIT)
 def trial_state(w: np.ndarray, w_n: np.ndarray, a_n: np.ndarray, pos_n: np.ndarray, quat_n: np.ndarray,
                 q_n: np.ndarray, u_n: np.ndarray, z_n: np.ndarray, c: np.ndarray, h: float, a: np.ndarray,

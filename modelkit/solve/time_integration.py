@@ -305,7 +305,7 @@ class GenAlpha:
         nb_, nq, nz = a.n_bodies, a.n_modal, a.n_states
         ne, nx = max(len(a.element_paths), 1), max(len(a.excitation_paths), 1)
         work, scratch = a.new_work(), self._scratch()
-        stats_arr = np.zeros(9)
+        stats_arr = gen_alpha.new_stats()
 
         def new_buffers() -> list[np.ndarray]:
             # fresh (untouched) buffers for every chunk: handing them out costs no copy
