@@ -367,10 +367,9 @@ def _repeaters() -> dict:
             mass_times(flex, q, rot, w, out, nb6)
 
     @nb.njit
-    def solve_k(k, factors, b, x, tmp):
-        l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c = factors
+    def solve_k(k, lu, b, x, tmp):
         for _ in range(k):
-            lu_solve(l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c, b, x, tmp)
+            lu_solve(lu, b, x, tmp)
 
     _REPEATERS.update(locals())
     return _REPEATERS
@@ -431,7 +430,7 @@ def profile(mk: dict, repeats: int = 20000) -> dict:
         "excitations": lambda k: rep["excitations_k"](k, t, model, work),
         "ffrf_forces": lambda k: rep["ffrf_forces_k"](k, flex, q, u, model.gravity, work.bodies, gen),
         "mass_times": lambda k: rep["mass_k"](k, flex, q, work.bodies.rot, w, out, 6 * nb_),
-        "lu_solve": lambda k: rep["solve_k"](k, factors[:8], out.copy(), np.zeros(n), np.zeros(n)),  # the LU arrays
+        "lu_solve": lambda k: rep["solve_k"](k, factors[0], out.copy(), np.zeros(n), np.zeros(n)),  # the LU arrays
     }
     for name, fn in calls.items():
         fn(1)  # compile
@@ -439,7 +438,9 @@ def profile(mk: dict, repeats: int = 20000) -> dict:
         fn(k)
         res[name + "_us"] = (time.perf_counter() - t0) / k * 1e6
     res["n_unknowns"] = n
-    res["lu_nnz"] = int(factors[2].size + factors[5].size)
+    from modelkit.solve.sparse_lu import stored_entries
+
+    res["lu_nnz"] = stored_entries(factors[0])
     res["node_rows"] = int(flex.node_flex.shape[0])
     res["n_modes"] = int(nq)
     return res

@@ -58,7 +58,7 @@ def _timed(timers: Timers) -> None:
         t0 = time.process_time()
         try:
             result = factor(*args, **kw)
-            timers.entries = result.l_val.size + result.u_val.size
+            timers.entries = result.entries
             return result
         finally:
             timers.factors += time.process_time() - t0

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from modelkit.solve.sparse_lu import column_update, factor, lumped, smallest_entries, solve, solve_columns
+from modelkit.solve.sparse_lu import (column_update, factor, lumped, smallest_entries, solve, solve_columns,
+                                      sparsest_ordering)
 
 
 def sparsified(matrix: sp.spmatrix, tolerance: float) -> sp.csr_matrix:
@@ -23,8 +24,42 @@ def test_solve_with_the_factors_matches_a_dense_solve() -> None:
     a = _matrix()
     b = np.random.default_rng(0).normal(size=a.shape[0])
     x, tmp = np.zeros_like(b), np.zeros_like(b)
-    solve(*factor(a).arrays(), b, x, tmp)
+    solve(factor(a).arrays(), b, x, tmp)
     assert np.allclose(x, np.linalg.solve(a.toarray(), b), rtol=1e-12, atol=1e-12)
+
+
+def _block_arrow(seed: int = 7, modes: int = 40, interface: int = 12, rigid: int = 30) -> sp.csr_matrix:
+    """A matrix shaped like the sparsified iteration matrix of a model with two flexible bodies:
+    per body `modes` unknowns that couple only to themselves (diagonal) and, in both directions,
+    to most of `interface` unknowns of their own among `rigid` ones that couple sparsely; the
+    unknowns in a shuffled order."""
+    rng = np.random.default_rng(seed)
+    n = rigid + 2 * modes
+    a = np.zeros((n, n))
+    a[:rigid, :rigid] = sp.random(rigid, rigid, density=0.2, random_state=seed).toarray()
+    for body in range(2):
+        m = slice(rigid + body * modes, rigid + (body + 1) * modes)
+        ports = rng.choice(rigid, interface, replace=False)
+        coupling = rng.normal(size=(modes, interface)) * (rng.uniform(size=(modes, interface)) < 0.9)
+        a[m, ports] = coupling
+        a[ports, m] = coupling.T * 0.5
+    a += np.diag(rng.uniform(5.0, 10.0, n) + np.abs(a).sum(axis=1))
+    order = rng.permutation(n)
+    return sp.csr_matrix(a[np.ix_(order, order)])
+
+
+def test_dense_blocks_of_independent_columns_solve_as_the_sparse_factors() -> None:
+    # With the integrator's ordering the modal unknowns of each body are eliminated first and
+    # become dense blocks of L and of U; the solve with the blocks must equal a dense solve.
+    a = _block_arrow()
+    factors = factor(a, sparsest_ordering(a))
+    lu = factors.arrays()
+    assert factors.l_blocks[0].shape[0] >= 2 and factors.u_blocks[0].shape[0] >= 2
+    assert factors.l_blocks[4].size > factors.l_val.size  # most of L in the blocks
+    b = np.random.default_rng(4).normal(size=a.shape[0])
+    x, tmp = np.zeros_like(b), np.zeros_like(b)
+    solve(lu, b, x, tmp)
+    assert np.allclose(x, np.linalg.solve(a.toarray(), b), rtol=1e-12, atol=1e-13)
 
 
 def test_factors_with_an_earlier_column_permutation_solve_the_new_matrix() -> None:
@@ -34,10 +69,10 @@ def test_factors_with_an_earlier_column_permutation_solve_the_new_matrix() -> No
     first = factor(a, "MMD_AT_PLUS_A")
     b = a.toarray() * 1.5 + np.diag(np.linspace(1.0, 2.0, a.shape[0]))
     again = factor(sp.csr_matrix(b), first.perm_c)
-    assert again.l_val.size + again.u_val.size == first.l_val.size + first.u_val.size
+    assert again.entries == first.entries
     rhs = np.random.default_rng(1).normal(size=a.shape[0])
     x, tmp = np.zeros_like(rhs), np.zeros_like(rhs)
-    solve(*again.arrays(), rhs, x, tmp)
+    solve(again.arrays(), rhs, x, tmp)
     assert np.allclose(x, np.linalg.solve(b, rhs), rtol=1e-12, atol=1e-12)
 
 
@@ -72,7 +107,7 @@ def test_modified_newton_with_the_sparsified_matrix_converges_to_the_exact_solut
     for _ in range(6):
         residual = a @ x - b
         norms.append(np.linalg.norm(residual))
-        solve(*factors, residual, dx, tmp)
+        solve(factors, residual, dx, tmp)
         x -= dx
     assert np.allclose(x, np.linalg.solve(a.toarray(), b), rtol=1e-10)
     assert norms[2] / norms[1] < 0.05  # contraction near the drop tolerance, far below 1
@@ -111,11 +146,11 @@ def test_column_update_solves_the_matrix_with_the_new_columns() -> None:
     factors = factor(a).arrays()
     change = np.ascontiguousarray(new_cols - a.toarray()[:, cols])
     z = np.zeros_like(change)
-    solve_columns(*factors, change, z)
+    solve_columns(factors, change, z)
     capacitance_inv = np.linalg.inv(np.eye(cols.size) + z[cols, :])
     b = rng.normal(size=n)
     x, tmp = np.zeros(n), np.zeros(n)
-    solve(*factors, b, x, tmp)
+    solve(factors, b, x, tmp)
     column_update(cols, z, capacitance_inv, x, np.zeros(cols.size), np.zeros(cols.size))
     assert np.allclose(x, np.linalg.solve(updated, b), rtol=1e-10, atol=1e-12)
     assert not np.allclose(np.linalg.solve(a.toarray(), b), np.linalg.solve(updated, b), rtol=1e-3)

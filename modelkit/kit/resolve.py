@@ -11,8 +11,9 @@ from __future__ import annotations
 import hashlib
 import json
 from collections.abc import Iterable, Sequence
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import dataclass, field, fields, is_dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -754,9 +755,21 @@ class Resolver:
         return replace(system, scenario_sha256=system_sha256(system))
 
 
+def _plain(value: Any) -> Any:
+    """dataclasses.asdict without its deep copies (seconds for a vehicle's system): dataclasses
+    as dicts, lists and tuples as lists, dicts by value, everything else as it is."""
+    if is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _plain(getattr(value, f.name)) for f in fields(value)}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    return value
+
+
 def system_sha256(system: sysm.System) -> str:
     """Hash of the resolved physics and settings; independent of where values were written."""
-    data = asdict(system)
+    data = _plain(system)
     data.pop("scenario_sha256")
     data.pop("scenario")
     data.pop("kit_root")

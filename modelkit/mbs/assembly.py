@@ -195,12 +195,20 @@ def _check_imbalance_markers(e, system: System, flexible: dict) -> None:
                            "an imbalance needs its rotor (and a relative speed's stator) on rigid bodies")
 
 
+def _symmetric_rows(j1: np.ndarray) -> np.ndarray:
+    """(n, 3, 3) symmetric matrices as the (6, n) rows xx, yy, zz, xy, xz, yz (of their symmetric part)."""
+    sym = 0.5 * (j1 + j1.transpose(0, 2, 1))
+    return np.ascontiguousarray(np.stack([sym[:, 0, 0], sym[:, 1, 1], sym[:, 2, 2], sym[:, 0, 1], sym[:, 0, 2],
+                                          sym[:, 1, 2]]).reshape(6, j1.shape[0]))
+
+
 def _flexible_arrays(free: list, flexible: dict[str, FlexibleBody], node_rows: dict[tuple[str, int], int],
                      index: dict[str, int], node_row0: int) -> Flexible:
     """Concatenated invariants of the flexible bodies and the shapes of their node rows."""
     full_coupling = {b.path: b.flexible.inertia_coupling == "full" for b in free if b.path in flexible}
     order = [b.path for b in free if b.path in flexible]
-    qo, mo, blocks = {}, {}, {"m": [], "k": [], "d": [], "g": [[], [], []], "rates": []}
+    qo, mo, blocks = {}, {}, {"m": [], "k": [], "d": [], "m_diagonal": [], "k_diagonal": [], "d_diagonal": [],
+                             "g": [[], [], []], "rates": []}
     n_q = n_m = 0
     for path in order:
         fb = flexible[path]
@@ -215,9 +223,9 @@ def _flexible_arrays(free: list, flexible: dict[str, FlexibleBody], node_rows: d
         else:
             alpha, beta = fb.rayleigh
             d = alpha * fb.m_qq + beta * fb.k_qq
-        blocks["m"].append(fb.m_qq.ravel())
-        blocks["k"].append(fb.k_qq.ravel())
-        blocks["d"].append(np.asarray(d).ravel())
+        for name, matrix in (("m", fb.m_qq), ("k", fb.k_qq), ("d", np.asarray(d))):
+            blocks[name].append(matrix.ravel())
+            blocks[name + "_diagonal"].append(np.diag(matrix))
         for a in range(3):
             blocks["g"][a].append(fb.g[a].ravel())
         # per (k, l), contiguous: g_a - g_a^T (a = x, y, z), then H_xx H_yy H_zz H_xy H_xz H_yz
@@ -246,8 +254,9 @@ def _flexible_arrays(free: list, flexible: dict[str, FlexibleBody], node_rows: d
         np.array([flexible[p].inertia for p in order], dtype=float).reshape(len(order), 3, 3),
         np.concatenate([flexible[p].ct for p in order], axis=1) if order else np.zeros((3, 0)),
         np.concatenate([flexible[p].cr for p in order], axis=1) if order else np.zeros((3, 0)),
-        cat([flexible[p].inertia_gradient for p in order], (0, 3, 3)).reshape(-1, 3, 3),
+        _symmetric_rows(cat([flexible[p].inertia_gradient for p in order], (0, 3, 3)).reshape(-1, 3, 3)),
         cat(blocks["m"], (0,)), cat(blocks["k"], (0,)), cat(blocks["d"], (0,)),
+        np.array([cat(blocks[name + "_diagonal"], (0,)) for name in "mkd"]).reshape(3, n_q),
         np.concatenate([cat(blocks["g"][a], (0,)) for a in range(3)]),
         cat(blocks["rates"], (0,)),
         node_flex, node_x, np.array(node_po, dtype=np.int64), cat(node_phi, (0,)),

@@ -55,10 +55,11 @@ class Flexible(NamedTuple):
     inertia: np.ndarray  # (nf, 3, 3) about the frame origin
     ct: np.ndarray  # (3, nq)
     cr: np.ndarray  # (3, nq)
-    j1: np.ndarray  # (nq, 3, 3) dJ/dq_k
+    j1: np.ndarray  # (6, nq) dJ/dq_k (symmetric): xx, yy, zz, xy, xz, yz, each a row over the modes
     m_qq: np.ndarray  # (sum n^2,) row-major blocks
     k_qq: np.ndarray
     d_qq: np.ndarray
+    modal_diagonal: np.ndarray  # (3, nq) the diagonals of M_qq, K_qq, D_qq
     g: np.ndarray  # (3 sum n^2,) blocks g[a] row-major, a = 0, 1, 2
     rates: np.ndarray  # (9 sum n^2,) per (k, l) of a body: g_a - g_a^T (a = x, y, z), H_xx H_yy H_zz H_xy H_xz H_yz
     node_flex: np.ndarray  # (nn,) flexible body of each node row
@@ -72,27 +73,39 @@ class Flexible(NamedTuple):
 
 
 @nb.njit(**JIT)
-def shape_times(phi: np.ndarray, n: int, x: np.ndarray, rotates: bool) -> tuple:
-    """The six rows of a node's row-major 6 x n shape block times the n-vector x (translation,
-    then rotation, zero for a 3-DOF solid node; one pass over x, independent sums that the
-    compiler vectorises)."""
+def shape_times(phi: np.ndarray, n: int, x: np.ndarray, y: np.ndarray, rotates: bool) -> tuple:
+    """The six rows of a node's row-major 6 x n shape block times the n-vectors x and y
+    (translation, then rotation, zero for a 3-DOF solid node): twelve independent sums over one
+    pass of the block, which the compiler vectorises."""
     s0 = s1 = s2 = s3 = s4 = s5 = 0.0
+    t0 = t1 = t2 = t3 = t4 = t5 = 0.0
     if rotates:
         for k in range(n):
-            xk = x[k]
-            s0 += phi[k] * xk
-            s1 += phi[n + k] * xk
-            s2 += phi[2 * n + k] * xk
-            s3 += phi[3 * n + k] * xk
-            s4 += phi[4 * n + k] * xk
-            s5 += phi[5 * n + k] * xk
+            xk, yk = x[k], y[k]
+            p0, p1, p2, p3, p4, p5 = phi[k], phi[n + k], phi[2 * n + k], phi[3 * n + k], phi[4 * n + k], phi[5 * n + k]
+            s0 += p0 * xk
+            s1 += p1 * xk
+            s2 += p2 * xk
+            s3 += p3 * xk
+            s4 += p4 * xk
+            s5 += p5 * xk
+            t0 += p0 * yk
+            t1 += p1 * yk
+            t2 += p2 * yk
+            t3 += p3 * yk
+            t4 += p4 * yk
+            t5 += p5 * yk
     else:
         for k in range(n):
-            xk = x[k]
-            s0 += phi[k] * xk
-            s1 += phi[n + k] * xk
-            s2 += phi[2 * n + k] * xk
-    return s0, s1, s2, s3, s4, s5
+            xk, yk = x[k], y[k]
+            p0, p1, p2 = phi[k], phi[n + k], phi[2 * n + k]
+            s0 += p0 * xk
+            s1 += p1 * xk
+            s2 += p2 * xk
+            t0 += p0 * yk
+            t1 += p1 * yk
+            t2 += p2 * yk
+    return (s0, s1, s2, s3, s4, s5), (t0, t1, t2, t3, t4, t5)
 
 
 @nb.njit(**JIT)
@@ -103,8 +116,8 @@ def node_states(flex: Flexible, q: np.ndarray, u: np.ndarray, bodies: BodyStates
         f = flex.node_flex[j]
         b, qo, n, po = flex.body[f], flex.qo[f], flex.n[f], flex.node_po[j]
         phi, rotates = flex.node_phi[po:po + 6 * n], flex.node_rotates[j]
-        ux, uy, uz, tx, ty, tz = shape_times(phi, n, q[qo:qo + n], rotates)
-        vx, vy, vz, ox, oy, oz = shape_times(phi, n, u[nb6 + qo:nb6 + qo + n], rotates)
+        (ux, uy, uz, tx, ty, tz), (vx, vy, vz, ox, oy, oz) = shape_times(phi, n, q[qo:qo + n], u[nb6 + qo:nb6 + qo + n],
+                                                                          rotates)
         r = load3x3(bodies.rot, b)
         px, py, pz = flex.node_x[j, 0] + ux, flex.node_x[j, 1] + uy, flex.node_x[j, 2] + uz
         wx, wy, wz = u[6 * b + 3], u[6 * b + 4], u[6 * b + 5]
@@ -166,17 +179,8 @@ def generalised_forces(flex: Flexible, q: np.ndarray, u: np.ndarray, gravity: np
         r = load3x3(bodies.rot, b)
         m = flex.mass[f]
         wx, wy, wz = u[6 * b + 3], u[6 * b + 4], u[6 * b + 5]
-        # S = m c + C_t q and C_t q' (body frame)
-        sx, sy, sz = flex.first_moment[f, 0], flex.first_moment[f, 1], flex.first_moment[f, 2]
-        cvx, cvy, cvz = 0.0, 0.0, 0.0
-        for k in range(n):
-            qk, vk = q[qo + k], u[nb6 + qo + k]
-            sx += flex.ct[0, qo + k] * qk
-            sy += flex.ct[1, qo + k] * qk
-            sz += flex.ct[2, qo + k] * qk
-            cvx += flex.ct[0, qo + k] * vk
-            cvy += flex.ct[1, qo + k] * vk
-            cvz += flex.ct[2, qo + k] * vk
+        # S = m c + C_t q, C_t q', C_r q', J1 q = sum_k q_k J1_k, J1 q' (body frame)
+        (sx, sy, sz), (cvx, cvy, cvz), (crx, cry, crz), jq, jv = frame_sums(flex, f, q, u[nb6 + qo:nb6 + qo + n])
         gbx, gby, gbz = mul_tvec(r, gravity[0], gravity[1], gravity[2])
         # translation: m g - R (w x (w x S) + 2 w x C_t q')
         ax, ay, az = wy * sz - wz * sy, wz * sx - wx * sz, wx * sy - wy * sx  # w x S
@@ -188,37 +192,32 @@ def generalised_forces(flex: Flexible, q: np.ndarray, u: np.ndarray, gravity: np
         q_out[k6] += m * gravity[0] - gx
         q_out[k6 + 1] += m * gravity[1] - gy
         q_out[k6 + 2] += m * gravity[2] - gz
-        # rotation: S x (R^T g) - w x (J(q) w + C_r q') - sum_l q'_l J1_l w
-        jw = inertia_times(flex, f, q, wx, wy, wz)
-        hx, hy, hz = jw[0], jw[1], jw[2]
-        cx, cy, cz = 0.0, 0.0, 0.0
-        for k in range(n):
-            vk = u[nb6 + qo + k]
-            jk = flex.j1[qo + k]
-            hx += flex.cr[0, qo + k] * vk
-            hy += flex.cr[1, qo + k] * vk
-            hz += flex.cr[2, qo + k] * vk
-            cx += vk * (jk[0, 0] * wx + jk[0, 1] * wy + jk[0, 2] * wz)
-            cy += vk * (jk[1, 0] * wx + jk[1, 1] * wy + jk[1, 2] * wz)
-            cz += vk * (jk[2, 0] * wx + jk[2, 1] * wy + jk[2, 2] * wz)
+        # rotation: S x (R^T g) - w x (J(q) w + C_r q') - (J1 q') w
+        hx, hy, hz = inertia_times(flex, f, jq, wx, wy, wz)
+        hx, hy, hz = hx + crx, hy + cry, hz + crz
+        cx, cy, cz = symmetric_times(jv, wx, wy, wz)
         q_out[k6 + 3] += sy * gbz - sz * gby - (wy * hz - wz * hy) - cx
         q_out[k6 + 4] += sz * gbx - sx * gbz - (wz * hx - wx * hz) - cy
         q_out[k6 + 5] += sx * gby - sy * gbx - (wx * hy - wy * hx) - cz
         # modes: C_t^T R^T g - K q - D q' + 1/2 w^T J1_k w - sum_a w_a (g_a - g_a^T) q' + sum_ab w_a w_b H_ab q
         # (partial coupling drops the last two sums, the terms of second order in q and w)
-        wxx, wyy, wzz = wx * wx, wy * wy, wz * wz
-        wxy, wxz, wyz = 2.0 * wx * wy, 2.0 * wx * wz, 2.0 * wy * wz
+        wxx, wyy, wzz = 0.5 * wx * wx, 0.5 * wy * wy, 0.5 * wz * wz
+        wxy, wxz, wyz = wx * wy, wx * wz, wy * wz
         full, diagonal = flex.full_coupling[f], flex.diagonal[f]
-        r9 = flex.rates
+        ct, j1, kd, dd = flex.ct, flex.j1, flex.modal_diagonal[1], flex.modal_diagonal[2]
+        modal = q_out[nb6 + qo:nb6 + qo + n]
         for k in range(n):
-            jk = flex.j1[qo + k]
-            centrifugal = 0.5 * (jk[0, 0] * wxx + jk[1, 1] * wyy + jk[2, 2] * wzz
-                                 + jk[0, 1] * wxy + jk[0, 2] * wxz + jk[1, 2] * wyz)
-            value = flex.ct[0, qo + k] * gbx + flex.ct[1, qo + k] * gby + flex.ct[2, qo + k] * gbz + centrifugal
+            i = qo + k
+            value = (ct[0, i] * gbx + ct[1, i] * gby + ct[2, i] * gbz
+                     + j1[0, i] * wxx + j1[1, i] * wyy + j1[2, i] * wzz + j1[3, i] * wxy + j1[4, i] * wxz + j1[5, i] * wyz)
             if diagonal:
-                kk = mo + k * n + k
-                value -= flex.k_qq[kk] * q[qo + k] + flex.d_qq[kk] * u[nb6 + qo + k]
-            if full or not diagonal:
+                value -= kd[i] * q[i] + dd[i] * u[nb6 + i]
+            modal[k] += value
+        if full or not diagonal:
+            r9 = flex.rates
+            wxx, wyy, wzz, wxy, wxz, wyz = 2.0 * wxx, 2.0 * wyy, 2.0 * wzz, 2.0 * wxy, 2.0 * wxz, 2.0 * wyz
+            for k in range(n):
+                value = 0.0
                 for l in range(n):
                     kl = mo + k * n + l
                     ql, vl = q[qo + l], u[nb6 + qo + l]
@@ -230,26 +229,62 @@ def generalised_forces(flex: Flexible, q: np.ndarray, u: np.ndarray, gravity: np
                         spin = (wxx * r9[c + 3] + wyy * r9[c + 4] + wzz * r9[c + 5]
                                 + wxy * r9[c + 6] + wxz * r9[c + 7] + wyz * r9[c + 8])
                         value += spin * ql - gyro * vl
-            q_out[nb6 + qo + k] += value
+                modal[k] += value
         # the floating frame's own row carries the loads of markers not on FE nodes; the rigid
         # body loop of forces.evaluate adds them (with m g and w x J w for rigid bodies only).
 
 
 @nb.njit(**JIT)
-def inertia_times(flex: Flexible, f: int, q: np.ndarray, wx: float, wy: float, wz: float) -> tuple:
-    """J(q) w with J(q) = J + sum_k q_k J1_k."""
-    j = flex.inertia[f]
-    rx = j[0, 0] * wx + j[0, 1] * wy + j[0, 2] * wz
-    ry = j[1, 0] * wx + j[1, 1] * wy + j[1, 2] * wz
-    rz = j[2, 0] * wx + j[2, 1] * wy + j[2, 2] * wz
+def frame_sums(flex: Flexible, f: int, q: np.ndarray, v: np.ndarray) -> tuple:
+    """One pass over the modes of body f: S = m c + C_t q, C_t v, C_r v and the six components
+    (xx, yy, zz, xy, xz, yz) of sum_k q_k J1_k and of sum_k v_k J1_k (body frame), for the modal
+    coordinates q (all bodies) and a modal vector v of body f (velocities or accelerations)."""
     qo = flex.qo[f]
+    ct, cr, j1 = flex.ct, flex.cr, flex.j1
+    s0, s1, s2 = flex.first_moment[f, 0], flex.first_moment[f, 1], flex.first_moment[f, 2]
+    c0 = c1 = c2 = r0 = r1 = r2 = 0.0
+    a0 = a1 = a2 = a3 = a4 = a5 = 0.0
+    b0 = b1 = b2 = b3 = b4 = b5 = 0.0
     for k in range(flex.n[f]):
-        qk = q[qo + k]
-        jk = flex.j1[qo + k]
-        rx += qk * (jk[0, 0] * wx + jk[0, 1] * wy + jk[0, 2] * wz)
-        ry += qk * (jk[1, 0] * wx + jk[1, 1] * wy + jk[1, 2] * wz)
-        rz += qk * (jk[2, 0] * wx + jk[2, 1] * wy + jk[2, 2] * wz)
-    return rx, ry, rz
+        i = qo + k
+        qk, vk = q[i], v[k]
+        s0 += ct[0, i] * qk
+        s1 += ct[1, i] * qk
+        s2 += ct[2, i] * qk
+        c0 += ct[0, i] * vk
+        c1 += ct[1, i] * vk
+        c2 += ct[2, i] * vk
+        r0 += cr[0, i] * vk
+        r1 += cr[1, i] * vk
+        r2 += cr[2, i] * vk
+        a0 += j1[0, i] * qk
+        a1 += j1[1, i] * qk
+        a2 += j1[2, i] * qk
+        a3 += j1[3, i] * qk
+        a4 += j1[4, i] * qk
+        a5 += j1[5, i] * qk
+        b0 += j1[0, i] * vk
+        b1 += j1[1, i] * vk
+        b2 += j1[2, i] * vk
+        b3 += j1[3, i] * vk
+        b4 += j1[4, i] * vk
+        b5 += j1[5, i] * vk
+    return (s0, s1, s2), (c0, c1, c2), (r0, r1, r2), (a0, a1, a2, a3, a4, a5), (b0, b1, b2, b3, b4, b5)
+
+
+@nb.njit(**JIT)
+def symmetric_times(j: tuple, x: float, y: float, z: float) -> tuple:
+    """A symmetric 3 x 3 matrix given by (xx, yy, zz, xy, xz, yz) times the vector (x, y, z)."""
+    return (j[0] * x + j[3] * y + j[4] * z, j[3] * x + j[1] * y + j[5] * z, j[4] * x + j[5] * y + j[2] * z)
+
+
+@nb.njit(**JIT)
+def inertia_times(flex: Flexible, f: int, jq: tuple, wx: float, wy: float, wz: float) -> tuple:
+    """J(q) w with J(q) = J + J1 q, J1 q = sum_k q_k J1_k given by its six components (frame_sums)."""
+    j = flex.inertia[f]
+    dx, dy, dz = symmetric_times(jq, wx, wy, wz)
+    return (j[0, 0] * wx + j[0, 1] * wy + j[0, 2] * wz + dx, j[1, 0] * wx + j[1, 1] * wy + j[1, 2] * wz + dy,
+            j[2, 0] * wx + j[2, 1] * wy + j[2, 2] * wz + dz)
 
 
 @nb.njit(**JIT)
@@ -262,16 +297,26 @@ def mass_times(flex: Flexible, q: np.ndarray, quat_rot: np.ndarray, w: np.ndarra
         k6 = 6 * b
         ax, ay, az = w[k6], w[k6 + 1], w[k6 + 2]
         alx, aly, alz = w[k6 + 3], w[k6 + 4], w[k6 + 5]
-        sx, sy, sz = flex.first_moment[f, 0], flex.first_moment[f, 1], flex.first_moment[f, 2]
-        cqx, cqy, cqz = 0.0, 0.0, 0.0  # C_t q''
-        for k in range(n):
-            qk, aqk = q[qo + k], w[nb6 + qo + k]
-            sx += flex.ct[0, qo + k] * qk
-            sy += flex.ct[1, qo + k] * qk
-            sz += flex.ct[2, qo + k] * qk
-            cqx += flex.ct[0, qo + k] * aqk
-            cqy += flex.ct[1, qo + k] * aqk
-            cqz += flex.ct[2, qo + k] * aqk
+        wq = w[nb6 + qo:nb6 + qo + n]
+        # S = m c + C_t q, C_t q'', C_r q'', J1 q
+        (sx, sy, sz), (cqx, cqy, cqz), (crx, cry, crz), jq, _ = frame_sums(flex, f, q, wq)
+        full = flex.full_coupling[f]
+        # C_r' = C_r - sum_k q_k g_k: column l of row a is C_r[a, l] - p_a[l], p_a = g_a^T q
+        # (partial coupling: C_r' = C_r)
+        p = np.zeros((3, n if full else 0))
+        if full:
+            nn = flex.m_qq.shape[0]
+            for k in range(n):
+                qk = q[qo + k]
+                for l in range(n):
+                    kl = mo + k * n + l
+                    p[0, l] += qk * flex.g[kl]
+                    p[1, l] += qk * flex.g[nn + kl]
+                    p[2, l] += qk * flex.g[2 * nn + kl]
+            for l in range(n):
+                crx -= p[0, l] * wq[l]
+                cry -= p[1, l] * wq[l]
+                crz -= p[2, l] * wq[l]
         # translation: m a - R S~ alpha + R C_t q''
         bx = -(sy * alz - sz * aly) + cqx
         by = -(sz * alx - sx * alz) + cqy
@@ -283,37 +328,26 @@ def mass_times(flex: Flexible, q: np.ndarray, quat_rot: np.ndarray, w: np.ndarra
         out[k6 + 2] += m * az + gz
         # rotation: S~ R^T a + J(q) alpha + C_r' q''
         lx, ly, lz = mul_tvec(r, ax, ay, az)
-        jx, jy, jz = inertia_times(flex, f, q, alx, aly, alz)
-        # C_r' = C_r - sum_k q_k g_k: column l of row a is C_r[a, l] - p_a[l], p_a = g_a^T q
-        # (partial coupling: C_r' = C_r)
-        p = np.zeros((3, n))
-        if flex.full_coupling[f]:
-            nn = flex.m_qq.shape[0]
-            for k in range(n):
-                qk = q[qo + k]
-                for l in range(n):
-                    kl = mo + k * n + l
-                    p[0, l] += qk * flex.g[kl]
-                    p[1, l] += qk * flex.g[nn + kl]
-                    p[2, l] += qk * flex.g[2 * nn + kl]
-        crx, cry, crz = 0.0, 0.0, 0.0
-        for l in range(n):
-            aql = w[nb6 + qo + l]
-            crx += (flex.cr[0, qo + l] - p[0, l]) * aql
-            cry += (flex.cr[1, qo + l] - p[1, l]) * aql
-            crz += (flex.cr[2, qo + l] - p[2, l]) * aql
+        jx, jy, jz = inertia_times(flex, f, jq, alx, aly, alz)
         out[k6 + 3] += sy * lz - sz * ly + jx + crx
         out[k6 + 4] += sz * lx - sx * lz + jy + cry
         out[k6 + 5] += sx * ly - sy * lx + jz + crz
         # modes: C_t^T R^T a + C_r'^T alpha + M_e q''
         diagonal = flex.diagonal[f]
+        ct, cr, md = flex.ct, flex.cr, flex.modal_diagonal[0]
+        modal = out[nb6 + qo:nb6 + qo + n]
         for k in range(n):
-            value = flex.ct[0, qo + k] * lx + flex.ct[1, qo + k] * ly + flex.ct[2, qo + k] * lz
-            value += ((flex.cr[0, qo + k] - p[0, k]) * alx + (flex.cr[1, qo + k] - p[1, k]) * aly
-                      + (flex.cr[2, qo + k] - p[2, k]) * alz)
+            i = qo + k
+            value = ct[0, i] * lx + ct[1, i] * ly + ct[2, i] * lz + cr[0, i] * alx + cr[1, i] * aly + cr[2, i] * alz
             if diagonal:
-                value += flex.m_qq[mo + k * n + k] * w[nb6 + qo + k]
-            else:
-                for l in range(n):
-                    value += flex.m_qq[mo + k * n + l] * w[nb6 + qo + l]
-            out[nb6 + qo + k] += value
+                value += md[i] * wq[k]
+            modal[k] += value
+        if full or not diagonal:
+            for k in range(n):
+                value = 0.0
+                if full:
+                    value -= p[0, k] * alx + p[1, k] * aly + p[2, k] * alz
+                if not diagonal:
+                    for l in range(n):
+                        value += flex.m_qq[mo + k * n + l] * wq[l]
+                modal[k] += value

@@ -49,6 +49,19 @@ def driven_marker_motion(plan: SensorPlan, times: np.ndarray) -> tuple[np.ndarra
     return x, v, a, rot, omega, alpha
 
 
+def node_frame(plan: SensorPlan, chunk: Chunk) -> np.ndarray:
+    """(k, 3, 3) axes of the FE node of a marker (global): the floating frame's rotation times
+    the node's small rotation exp(Phi_r q)."""
+    flex = plan.flexible
+    j = plan.body
+    f = int(flex.node_flex[j])
+    b, qo, n, po = int(flex.body[f]), int(flex.qo[f]), int(flex.n[f]), int(flex.node_po[j])
+    phi_r = flex.node_phi[po + 3 * n:po + 6 * n].reshape(3, n)
+    small = np.zeros((chunk.time.shape[0], 3, 3))
+    rotation_exps(np.ascontiguousarray(chunk.q[:, qo:qo + n] @ phi_r.T), small)
+    return rotations(chunk.quat[:, b]) @ small
+
+
 def node_marker_motion(plan: SensorPlan, chunk: Chunk) -> tuple[np.ndarray, ...]:
     """Motion of a marker on an FE node of a flexible body: the node moves by Phi q in the
     floating frame (x = r + R (X + Phi_t q + s'), s' the marker offset turned by the node's small
@@ -73,9 +86,7 @@ def node_marker_motion(plan: SensorPlan, chunk: Chunk) -> tuple[np.ndarray, ...]
     x = chunk.pos[:, b] + rot(p)
     v = chunk.u[:, 6 * b:6 * b + 3] + rot(rel_v)
     a = chunk.w[:, 6 * b:6 * b + 3] + rot(rel_a)
-    small = np.zeros((th.shape[0], 3, 3))
-    rotation_exps(np.ascontiguousarray(th), small)
-    return x, v, a, r @ small, rot(w_b + wr), rot(al_b + ar + np.cross(w_b, wr))
+    return x, v, a, node_frame(plan, chunk), rot(w_b + wr), rot(al_b + ar + np.cross(w_b, wr))
 
 
 def quaternions(rot: np.ndarray) -> np.ndarray:

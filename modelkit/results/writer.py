@@ -3,12 +3,21 @@
 Layout (docs/result-file.md): root attributes (provenance, status), /scenario (resolved
 parameters), /time, /bodies/<path>/..., /sensors/<name>/..., /forces/<element>/...,
 /excitations/<name>/value. Every dataset carries `unit` and `frame` attributes.
+
+The writer keeps the samples of each dataset until they fill an HDF5 chunk (CHUNK_ROWS), then
+shuffles and deflates the chunk itself and hands HDF5 the compressed bytes (H5Dwrite_chunk; the
+datasets declare the same shuffle + gzip filters, so any HDF5 reader decodes them). Each chunk is
+compressed once, and while zlib compresses Python's lock is free, so that the integrator on the
+other thread never waits for it (HDF5's own filters would run under the lock, in every flush).
+A flush writes what HDF5 holds in memory (metadata: the chunks are written as they fill);
+`finish` writes the samples of the last, partly filled chunk.
 """
 
 from __future__ import annotations
 
 import json
 import time
+import zlib
 from dataclasses import asdict
 from datetime import datetime, timezone
 from pathlib import Path
@@ -20,13 +29,15 @@ import numpy as np
 from modelkit import __version__
 from modelkit.mbs.assembly import Assembly
 from modelkit.mbs.families import FAMILIES
-from modelkit.results.outputs import (OutputPlan, SensorPlan, driven_marker_motion, node_marker_motion,
-                                      operating_channels, rotations, sensor_channels)
+from modelkit.results.outputs import (OutputPlan, SensorPlan, driven_marker_motion, node_frame, operating_channels,
+                                      rotations, sensor_channels)
 from modelkit.solve.time_integration import Chunk
 
 SENSOR_UNITS = {"position": "m", "velocity": "m/s", "acceleration": "m/s^2", "orientation": "1",
                 "angular_velocity": "rad/s", "angular_acceleration": "rad/s^2"}
 FLUSH_SECONDS = 2.0
+CHUNK_ROWS = 1024  # samples per HDF5 chunk
+GZIP_LEVEL = 3
 
 
 class ResultWriter:
@@ -39,7 +50,8 @@ class ResultWriter:
         path.parent.mkdir(parents=True, exist_ok=True)
         self.file = h5py.File(path, "w", libver="latest")
         self._last_flush = time.monotonic()
-        self.samples = 0
+        self.samples = 0  # appended
+        self._written = 0  # in the file's chunks
         system = assembly.system
         root = self.file.attrs
         root["modelkit_version"] = __version__
@@ -60,6 +72,10 @@ class ResultWriter:
         scenario.create_dataset("parameters", data=table)
         scenario.attrs["tree"] = json.dumps([asdict(n) for n in system.tree])
         self.datasets: list[tuple[h5py.Dataset, Any]] = []
+        self._pending: list[list[np.ndarray]] = []  # per dataset, the rows not yet in a chunk
+        # per chunk of samples being appended: sensor channels and marker axes, each computed once
+        self._sensors: dict[str, dict[str, np.ndarray]] = {}
+        self._frames: dict[int, np.ndarray] = {}
         self._channel("time", (), "s", "", lambda c: c.time)
         for b in self.plan.bodies:
             g = f"bodies/{assembly.body_paths[b]}"
@@ -89,7 +105,7 @@ class ResultWriter:
             frame = "global" if s.frame == "global" else f"body {s.frame}"
             for q in s.quantities:
                 self._channel(f"sensors/{s.name}/{q}", (4,) if q == "orientation" else (3,), SENSOR_UNITS[q], frame,
-                              lambda c, s=s, q=q: sensor_channels(s, c)[q], f"marker {s.marker}")
+                              lambda c, s=s, q=q: self._sensor(s, c)[q], f"marker {s.marker}")
         marker_index = {p: i for i, p in enumerate(assembly.marker_paths)}
         for e in self.plan.elements:
             element = system.elements[e]
@@ -120,46 +136,70 @@ class ResultWriter:
             self._channel(f"excitations/{name}/value", (), unit, "", lambda c, k=k: c.excitation[:, k],
                           f"{x.family} at {x.marker}")
 
+    def _sensor(self, plan: SensorPlan, chunk: Chunk) -> dict[str, np.ndarray]:
+        if plan.name not in self._sensors:
+            self._sensors[plan.name] = sensor_channels(plan, chunk)
+        return self._sensors[plan.name]
+
     def _local(self, chunk: Chunk, marker: int, vectors: np.ndarray) -> np.ndarray:
         """Vectors resolved in the axes of a marker (its body's rotation times its local frame)."""
+        if marker not in self._frames:
+            self._frames[marker] = self._marker_axes(chunk, marker)
+        return np.einsum("kji,kj->ki", self._frames[marker], vectors)
+
+    def _marker_axes(self, chunk: Chunk, marker: int) -> np.ndarray:
+        """(k, 3, 3) axes of a marker (global) at the samples of a chunk."""
         markers = self.assembly.model.markers
         kind, body = self.assembly.body_row(int(markers.body[marker]))
         local = markers.rotation[marker]
         if kind == "free":
-            frame = rotations(chunk.quat[:, body]) @ local
-        elif kind == "driven":
+            return rotations(chunk.quat[:, body]) @ local
+        if kind == "driven":
             plan = SensorPlan("", "", kind, body, np.zeros(3), local, "global", -1, (),
                               (self.assembly.model.prescribed, self.assembly.model.tables, 6 * self.assembly.n_bodies))
-            frame = driven_marker_motion(plan, chunk.time)[3] @ local
-        elif kind == "node":
+            return driven_marker_motion(plan, chunk.time)[3] @ local
+        if kind == "node":
             plan = SensorPlan("", "", kind, body, np.zeros(3), local, "global", -1, (),
                               (self.assembly.model.prescribed, self.assembly.model.tables, 6 * self.assembly.n_bodies),
                               self.assembly.flexible)
-            frame = node_marker_motion(plan, chunk)[3] @ local
-        else:
-            frame = np.broadcast_to(local, (vectors.shape[0], 3, 3))
-        return np.einsum("kji,kj->ki", frame, vectors)
+            return node_frame(plan, chunk) @ local
+        return np.broadcast_to(local, (chunk.time.shape[0], 3, 3))
 
     def _channel(self, name: str, shape: tuple[int, ...], unit: str, frame: str, source, note: str = "") -> None:
-        chunks = (1024, *shape)
-        ds = self.file.create_dataset(name, shape=(0, *shape), maxshape=(None, *shape), chunks=chunks,
-                                      dtype="f8", compression="gzip", compression_opts=3, shuffle=True)
+        ds = self.file.create_dataset(name, shape=(0, *shape), maxshape=(None, *shape), chunks=(CHUNK_ROWS, *shape),
+                                      dtype="<f8", compression="gzip", compression_opts=GZIP_LEVEL, shuffle=True)
         ds.attrs["unit"] = unit
         ds.attrs["frame"] = frame
         if note:
             ds.attrs["description"] = note
         self.datasets.append((ds, source))
+        self._pending.append([])
 
     def append(self, chunk: Chunk) -> None:
-        k = chunk.time.shape[0]
         self._operating = operating_channels(self.plan.operating, chunk)
-        for ds, source in self.datasets:
-            ds.resize(self.samples + k, axis=0)
-            ds[self.samples:self.samples + k] = source(chunk)
-        self.samples += k
+        self._sensors, self._frames = {}, {}
+        for (_, source), pending in zip(self.datasets, self._pending):
+            pending.append(np.asarray(source(chunk), dtype="<f8"))
+        self.samples += chunk.time.shape[0]
+        if self.samples - self._written >= CHUNK_ROWS:
+            self._write_chunks(self._written + (self.samples - self._written) // CHUNK_ROWS * CHUNK_ROWS)
         if time.monotonic() - self._last_flush > FLUSH_SECONDS:
             self.file.flush()
             self._last_flush = time.monotonic()
+
+    def _write_chunks(self, end: int) -> None:
+        """Write the pending rows up to sample `end` as whole chunks (the last one padded with
+        zeros beyond the dataset's extent, as HDF5 stores edge chunks)."""
+        for i, (ds, _) in enumerate(self.datasets):
+            rows = np.concatenate(self._pending[i])
+            ds.resize(end, axis=0)
+            for start in range(0, end - self._written, CHUNK_ROWS):
+                block = rows[start:start + CHUNK_ROWS]
+                if block.shape[0] < CHUNK_ROWS:
+                    block = np.concatenate([block, np.zeros((CHUNK_ROWS - block.shape[0], *block.shape[1:]), "<f8")])
+                ds.id.write_direct_chunk((self._written + start,) + (0,) * (rows.ndim - 1), _deflated(block))
+            self._pending[i] = [rows[end - self._written:]]
+        self._written = end
 
     def solver_progress(self, time_s: float, wall_s: float, counts: dict[str, int]) -> None:
         """Append one row to /solver: simulated time, wall time and the solver's cumulative counts
@@ -179,9 +219,18 @@ class ResultWriter:
             ds[-1] = value
 
     def finish(self, status: str, message: str = "", attributes: dict[str, Any] | None = None) -> None:
+        if self.samples > self._written:
+            self._write_chunks(self.samples)
         self.file.attrs["status"] = status
         self.file.attrs["message"] = message
         for key, value in (attributes or {}).items():
             self.file.attrs[key] = value
         self.file.flush()
         self.file.close()
+
+
+def _deflated(block: np.ndarray) -> bytes:
+    """A chunk of 8-byte values through HDF5's shuffle filter (byte k of every value together,
+    k = 0..7) and deflate (zlib format, as HDF5's gzip filter writes it)."""
+    shuffled = np.ascontiguousarray(block).view(np.uint8).reshape(-1, 8).T.tobytes()
+    return zlib.compress(shuffled, GZIP_LEVEL)

@@ -162,7 +162,7 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
     Newton starts from the linear extrapolation 2 w_n - w_{n-1} of the unknowns (from w_n in the
     first step of a call) and stops when |R| <= tol * max(|R_0|, |Q|), |R| <= LOAD_ROUNDOFF
     |element loads| or |R| <= atol sqrt(n) (atol per row: the caller's round-off floor).
-    factors: the LU arrays of the iteration matrix (sparse_lu.Factors.arrays), then the columns,
+    factors: the LU arrays of the iteration matrix (sparse_lu.Factors.arrays), the columns,
     Z and inverse capacitance matrix of a low-rank update of those columns (sparse_lu.column_update;
     no columns: none).
     Between output samples a step also ends after a correction whose residual, predicted from the
@@ -174,7 +174,7 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
     stats: [Newton iterations, steps, outputs written, last residual norm, slow-convergence flag,
     theta, steps ended by the prediction, extra iterations, their allowance].
     """
-    l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c, columns, z_update, capacitance_inv = factors
+    lu, columns, z_update, capacitance_inv = factors
     n = w.shape[0]
     y_update, s_update = np.zeros(columns.shape[0]), np.zeros(columns.shape[0])
     # pos, quat, u, z and a hold the state at t_n during a step and are only overwritten once the
@@ -217,7 +217,7 @@ def integrate(t0: float, n_steps: int, h: float, c: np.ndarray, pos: np.ndarray,
                 _store(w, w_n)
                 stats[3] = r
                 return -(step + 1)
-            lu_solve(l_ptr, l_idx, l_val, u_ptr, u_idx, u_val, perm_r, perm_c, res, dw, tmp)
+            lu_solve(lu, res, dw, tmp)
             if columns.shape[0]:
                 column_update(columns, z_update, capacitance_inv, dw, y_update, s_update)
             for k in range(n):

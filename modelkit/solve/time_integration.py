@@ -142,14 +142,19 @@ class GenAlpha:
     # diagonal per row (sparse_lu.smallest_entries, lumped), when its full factors hold more than
     # DENSE_FACTORS entries per row (flexible bodies' dense modal blocks; decided at the first
     # factorisation; the entries to drop are chosen at each full refresh and kept for the partial
-    # ones). Only couplings between modal coordinates are dropped: those of rigid bodies to the
-    # modes of the body they sit on (a shaft's bearings on a housing) are small entry by entry but
-    # act together. Measured on the elastic ride at 3 s (frame and housings elastic, 496 unknowns,
-    # 114k entries; first Newton correction of a fresh matrix): exact factors, L + U 129k entries,
-    # contraction 1e-4; every row sparsified at 0.03: 26k, 0.05; modal couplings only at 0.03: 54k,
-    # 0.0016, so that the ride's steps take one iteration instead of two. The rigid ride (27
-    # entries per row) and a linear chain (3 per row) keep their exact matrix.
-    drop_tolerance = 3e-2
+    # ones, and the factors' ordering is chosen anew when they change). Only couplings between
+    # modal coordinates are dropped: those of rigid bodies to the modes of the body they sit on (a
+    # shaft's bearings on a housing) are small entry by entry but act together. Once all couplings
+    # among a body's modes are dropped, its modes are independent columns of the factors, which
+    # the solve takes as dense blocks (sparse_lu). Measured on the elastic ride 0.05 s after the
+    # start (frame and housings elastic, 496 unknowns, full torque; spectral radius of
+    # I - A A~^-1, which bounds the contraction of modified Newton): dropped within 0.03 of the
+    # diagonal, values in L + U 62k, radius 0.015; within 0.3, every modal coupling dropped, 45k
+    # (36k of them in dense blocks), 0.08; the ride's steps take 1.03-1.08 Newton iterations either
+    # way, the solve is 3x faster. Couplings larger than that (a spinning flexible rotor's
+    # gyroscopic ones) stay. The rigid ride (27 entries per row) and a linear chain (3 per row)
+    # keep their exact matrix.
+    drop_tolerance = 0.3
     DENSE_FACTORS = 50
     # A refresh after slow convergence differences only the columns of the rigid bodies and
     # element states (where gear meshes and bearings make the matrix stale) and keeps the modal
@@ -248,8 +253,8 @@ class GenAlpha:
         cols = self._varying_columns
         change = np.ascontiguousarray((matrix[:, cols] - self._factored[:, cols]).toarray())
         z = np.zeros_like(change)
-        solve_columns(*self._lu, change, z)
-        return (*self._lu, cols, z, np.linalg.inv(np.eye(cols.size) + z[cols, :]))
+        solve_columns(self._lu, change, z)
+        return (self._lu, cols, z, np.linalg.inv(np.eye(cols.size) + z[cols, :]))
 
     def _factors(self, t, w, a_n, state, work, scratch, graph, h: float | None = None, partial: bool = False) -> tuple:
         """LU factors of the iteration matrix d(step residual)/d(w) at the state, for step h;
@@ -272,16 +277,21 @@ class GenAlpha:
             diagonal = matrix.diagonal()[rows]
             self._stiffness_scale = float(np.max(np.abs(diagonal - self._mass_diagonal[rows]))) / position_per_w
         try:
-            if self.ordering is None:
+            reorder = self.ordering is None
+            if reorder:
                 full = factor(matrix)
-                self.sparsify = full.l_val.size + full.u_val.size > self.DENSE_FACTORS * matrix.shape[0]
+                self.sparsify = full.entries > self.DENSE_FACTORS * matrix.shape[0]
             if self.sparsify:
                 if previous is None:  # the entries to drop, chosen anew at each full refresh
-                    self._dropped = smallest_entries(matrix, self.drop_tolerance, self._modal_rows)
+                    dropped = smallest_entries(matrix, self.drop_tolerance, self._modal_rows)
+                    reorder = reorder or not np.array_equal(dropped, self._dropped)
+                    self._dropped = dropped
                 matrix = lumped(matrix, self._dropped)
-            if self.ordering is None:
+            if reorder:
+                # the column permutation serves every matrix of this pattern, until the entries
+                # to drop change
                 factors = factor(matrix, sparsest_ordering(matrix))
-                self.ordering = factors.perm_c  # the column permutation serves the whole run
+                self.ordering = factors.perm_c
             else:
                 factors = factor(matrix, self.ordering)
         except RuntimeError as exc:
@@ -290,7 +300,7 @@ class GenAlpha:
         arrays = factors.arrays()
         if h == self.h:  # the base of later column updates
             self._lu, self._factored = arrays, sp.csc_matrix(matrix)
-        return (*arrays, *no_update(matrix.shape[0]))
+        return (arrays, *no_update(matrix.shape[0]))
 
     def _atol(self, pos: np.ndarray) -> float:
         """Absolute Newton tolerance per row: the given one, or the round-off of the forces of the
@@ -319,7 +329,7 @@ class GenAlpha:
         state = (a.pos0.copy(), a.quat0.copy(), a.q0, a.u0.copy(), a.z0.copy())
         w = consistent_accelerations(a, 0.0, *state, work)  # compiles the force kernels
         gen_alpha.integrate(0.0, 0, self.h, self.c, *state, w, w.copy(), a.model, work, scratch,
-                            (*factor(sp.eye(w.shape[0], format="csc")).arrays(), *no_update(w.shape[0])), self.tol, self.atol,
+                            (factor(sp.eye(w.shape[0], format="csc")).arrays(), *no_update(w.shape[0])), self.tol, self.atol,
                             self.max_iterations, self.slow_iterations, self.steps_per_output, *buffers, stats_arr)
         self.stats.compile_time = time.perf_counter() - compile_start
         state = initial_state(a, self.settings, self.stats)
