@@ -73,6 +73,7 @@ class ResultWriter:
         scenario.attrs["tree"] = json.dumps([asdict(n) for n in system.tree])
         self.datasets: list[tuple[h5py.Dataset, Any]] = []
         self._pending: list[list[np.ndarray]] = []  # per dataset, the rows not yet in a chunk
+        self._rows_written: list[int] = []  # per dataset, the rows in its chunks
         # per chunk of samples being appended: sensor channels and marker axes, each computed once
         self._sensors: dict[str, dict[str, np.ndarray]] = {}
         self._frames: dict[int, np.ndarray] = {}
@@ -174,6 +175,7 @@ class ResultWriter:
             ds.attrs["description"] = note
         self.datasets.append((ds, source))
         self._pending.append([])
+        self._rows_written.append(0)
 
     def append(self, chunk: Chunk) -> None:
         self._operating = operating_channels(self.plan.operating, chunk)
@@ -189,16 +191,21 @@ class ResultWriter:
 
     def _write_chunks(self, end: int) -> None:
         """Write the pending rows up to sample `end` as whole chunks (the last one padded with
-        zeros beyond the dataset's extent, as HDF5 stores edge chunks)."""
+        zeros beyond the dataset's extent, as HDF5 stores edge chunks). Each dataset counts its
+        own rows in chunks and takes its new count and pending rows only once its chunks are
+        written, so that a Ctrl-C in between leaves every dataset consistent for `finish`."""
         for i, (ds, _) in enumerate(self.datasets):
+            first = self._rows_written[i]
+            if first == end:
+                continue
             rows = np.concatenate(self._pending[i])
             ds.resize(end, axis=0)
-            for start in range(0, end - self._written, CHUNK_ROWS):
+            for start in range(0, end - first, CHUNK_ROWS):
                 block = rows[start:start + CHUNK_ROWS]
                 if block.shape[0] < CHUNK_ROWS:
                     block = np.concatenate([block, np.zeros((CHUNK_ROWS - block.shape[0], *block.shape[1:]), "<f8")])
-                ds.id.write_direct_chunk((self._written + start,) + (0,) * (rows.ndim - 1), _deflated(block))
-            self._pending[i] = [rows[end - self._written:]]
+                ds.id.write_direct_chunk((first + start,) + (0,) * (rows.ndim - 1), _deflated(block))
+            self._pending[i], self._rows_written[i] = [rows[end - first:]], end
         self._written = end
 
     def solver_progress(self, time_s: float, wall_s: float, counts: dict[str, int]) -> None:
