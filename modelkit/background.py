@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import queue
 import threading
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import TypeVar
 
 T = TypeVar("T")
@@ -24,12 +24,15 @@ class _Failed:
         self.error = error
 
 
-def produced_in_background(items: Iterable[T], depth: int = 4) -> Iterator[T]:
+def produced_in_background(items: Iterable[T], depth: int = 4,
+                           check: Callable[[], None] = lambda: None) -> Iterator[T]:
     """The items of `items`, produced on a daemon thread up to `depth` ahead of the consumer.
 
     An exception of the producer is raised here, at the item where it happened (the items
-    before it are delivered first). When the consumer stops early (an exception of its own,
-    Ctrl-C, or `close()`), the producer stops after its current item."""
+    before it are delivered first). `check` is called at every item and every 0.1 s while
+    waiting for one; what it raises ends the iteration (`Interrupt.check` for Ctrl-C). When the
+    consumer stops early (an exception of its own, Ctrl-C, or `close()`), the producer stops
+    after its current item."""
     buffer: queue.Queue = queue.Queue(maxsize=depth)
     stop = threading.Event()
 
@@ -56,6 +59,7 @@ def produced_in_background(items: Iterable[T], depth: int = 4) -> Iterator[T]:
     worker.start()
     try:
         while True:
+            check()
             try:
                 item = buffer.get(timeout=0.1)  # a timeout keeps Ctrl-C responsive in the consumer
             except queue.Empty:

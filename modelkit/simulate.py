@@ -15,6 +15,7 @@ from pathlib import Path
 from sqlalchemy.engine import Engine
 
 from modelkit.background import produced_in_background
+from modelkit.interrupt import interrupt_checked
 from modelkit.kit.errors import KitError
 from modelkit.kit.folder import Entry, Kit
 from modelkit.kit.index import RunRow, kit_sha256, record_run
@@ -80,11 +81,12 @@ def run_scenario(kit: Kit, engine: Engine, system: System, output: Path | None =
                           "jacobian_updates": s.jacobian_updates, "subdivided_steps": s.subdivided_steps}
 
     try:
-        for chunk, counts in produced_in_background(counted()):
-            writer.append(chunk)
-            writer.solver_progress(float(chunk.time[-1]), time.perf_counter() - started, counts)
-            if progress is not None:
-                progress(float(chunk.time[-1]), time.perf_counter() - started)
+        with interrupt_checked() as interrupt:
+            for chunk, counts in produced_in_background(counted(), check=interrupt.check):
+                writer.append(chunk)
+                writer.solver_progress(float(chunk.time[-1]), time.perf_counter() - started, counts)
+                if progress is not None:
+                    progress(float(chunk.time[-1]), time.perf_counter() - started)
     except SolverFailure as exc:
         status, message = "failed", str(exc)
     except KeyboardInterrupt:

@@ -1,13 +1,16 @@
-"""Items produced on a second thread: order, errors at their place, an early stop of the consumer."""
+"""Items produced on a second thread: order, errors at their place, an early stop of the consumer, Ctrl-C."""
 
 from __future__ import annotations
 
+import os
+import signal
 import threading
 import time
 
 import pytest
 
 from modelkit.background import produced_in_background
+from modelkit.interrupt import interrupt_checked
 
 
 def _counted(n: int, made: list[int]):
@@ -50,3 +53,32 @@ def test_the_producer_stops_when_the_consumer_stops() -> None:
     time.sleep(0.3)
     assert len(made) == count < 10
     assert not any(t.name == "producer" and t.is_alive() for t in threading.enumerate())
+
+
+def test_a_ctrl_c_is_raised_by_the_check_even_while_the_consumer_waits() -> None:
+    def slow():
+        for k in range(100):
+            yield k
+            time.sleep(1.0)  # the consumer waits for the next item when Ctrl-C comes
+
+    got = []
+    started = time.monotonic()
+    with pytest.raises(KeyboardInterrupt), interrupt_checked() as interrupt:
+        for item in produced_in_background(slow(), check=interrupt.check):
+            got.append(item)
+            threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT)).start()
+    assert got == [0] and time.monotonic() - started < 5
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
+
+
+def test_a_ctrl_c_inside_a_finaliser_is_not_lost() -> None:
+    # Python's own handler raises KeyboardInterrupt in whatever runs next; inside __del__ it is
+    # printed as "ignored" and the run would go on. With the check, the flag outlives it.
+    class Finalised:
+        def __del__(self) -> None:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.01)  # the handler runs here, inside __del__
+
+    with pytest.raises(KeyboardInterrupt), interrupt_checked() as interrupt:
+        Finalised()
+        interrupt.check()

@@ -107,8 +107,8 @@ def test_ctrl_c_leaves_a_readable_partial_file(kit_dir: Path) -> None:
         time.sleep(0.2)
     time.sleep(2.0)
     process.send_signal(signal.SIGINT)
-    process.communicate(timeout=300)  # a hang guard, not a timing
-    assert process.returncode != 0
+    out, err = process.communicate(timeout=300)  # a hang guard, not a timing
+    assert process.returncode == 130, (process.returncode, out.decode()[-2000:], err.decode()[-2000:])
     with open_result(result_file) as r:
         assert r.status == "failed" and "interrupted" in r.attrs["message"]
         assert r.time.size > 1
