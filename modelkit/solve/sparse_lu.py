@@ -170,64 +170,58 @@ def dense_blocks(ptr: np.ndarray, idx: np.ndarray, val: np.ndarray, min_columns:
     diagonal) whose rows below, P (sorted), fill at least min_density of T[P, J]. Returns
     (cols (k, 2): j0, j1; row_ptr (k + 1,); rows: the P of each block; val_ptr (k + 1,);
     val: each T[P, J] row-major) and a mask over the CSC entries that the blocks hold."""
-    n = ptr.shape[0] - 1
+    # Plain loops over arrays sized in advance (no lists, no slice or fancy assignment): numba
+    # compiles those with formatted shape-mismatch errors, seconds of compile time.
+    n, nnz = ptr.shape[0] - 1, idx.shape[0]
     mark = np.full(n, -1, dtype=np.int64)  # mark[r] = j0 of the candidate run that reaches row r
-    in_block = np.zeros(idx.shape[0], dtype=np.bool_)
-    starts, rows, values = [(0, 0)][:0], [np.zeros(0, dtype=np.int64)][:0], [np.zeros(0)][:0]
+    position = np.empty(n, dtype=np.int64)
+    in_block = np.zeros(nnz, dtype=np.bool_)
+    cols = np.empty((n // max(min_columns, 1) + 1, 2), dtype=np.int64)
+    row_ptr, val_ptr = np.zeros(cols.shape[0] + 1, dtype=np.int64), np.zeros(cols.shape[0] + 1, dtype=np.int64)
+    rows = np.empty(nnz, dtype=np.int64)  # each row of a block's P holds at least one entry
+    values = np.zeros(int(nnz / min_density) + 1)  # a block holds min_density of its |P| x |J| or more
+    k = 0
     j0 = 0
     while j0 < n:
         entries = ptr[j0 + 1] - ptr[j0] - 1
         union = 0
-        for k in range(ptr[j0] + 1, ptr[j0 + 1]):
-            mark[idx[k]] = j0
+        for e in range(ptr[j0] + 1, ptr[j0 + 1]):
+            mark[idx[e]] = j0
             union += 1
         j1 = j0 + 1
         while j1 < n and mark[j1] != j0:  # column j1 is independent of the run so far
             new = 0
-            for k in range(ptr[j1] + 1, ptr[j1 + 1]):
-                if mark[idx[k]] != j0:
+            for e in range(ptr[j1] + 1, ptr[j1 + 1]):
+                if mark[idx[e]] != j0:
                     new += 1
             count = ptr[j1 + 1] - ptr[j1] - 1
             if entries + count < min_density * (union + new) * (j1 + 1 - j0):
                 break
-            for k in range(ptr[j1] + 1, ptr[j1 + 1]):
-                mark[idx[k]] = j0
+            for e in range(ptr[j1] + 1, ptr[j1 + 1]):
+                mark[idx[e]] = j0
             entries += count
             union += new
             j1 += 1
         if j1 - j0 < min_columns or union == 0:
             j0 += 1
             continue
-        p = np.empty(union, dtype=np.int64)
+        r0, v0, m = row_ptr[k], val_ptr[k], j1 - j0
         at = 0
         for r in range(j1, n):  # the rows of a block lie below its columns
             if mark[r] == j0:
-                p[at] = r
+                rows[r0 + at] = r
+                position[r] = at
                 at += 1
-        position = np.full(n, -1, dtype=np.int64)
-        position[p] = np.arange(union)
-        m = j1 - j0
-        block = np.zeros(union * m)
         for j in range(j0, j1):
-            for k in range(ptr[j] + 1, ptr[j + 1]):
-                block[position[idx[k]] * m + j - j0] = val[k]
-                in_block[k] = True
-        starts.append((j0, j1))
-        rows.append(p)
-        values.append(block)
+            for e in range(ptr[j] + 1, ptr[j + 1]):
+                values[v0 + position[idx[e]] * m + j - j0] = val[e]
+                in_block[e] = True
+        cols[k, 0], cols[k, 1] = j0, j1
+        row_ptr[k + 1], val_ptr[k + 1] = r0 + union, v0 + union * m
+        k += 1
         j0 = j1
-    k = len(starts)
-    cols = np.zeros((k, 2), dtype=np.int64)
-    row_ptr, val_ptr = np.zeros(k + 1, dtype=np.int64), np.zeros(k + 1, dtype=np.int64)
-    for b in range(k):
-        cols[b, 0], cols[b, 1] = starts[b]
-        row_ptr[b + 1] = row_ptr[b] + rows[b].shape[0]
-        val_ptr[b + 1] = val_ptr[b] + values[b].shape[0]
-    all_rows, all_values = np.zeros(row_ptr[k], dtype=np.int64), np.zeros(val_ptr[k])
-    for b in range(k):
-        all_rows[row_ptr[b]:row_ptr[b + 1]] = rows[b]
-        all_values[val_ptr[b]:val_ptr[b + 1]] = values[b]
-    return (cols, row_ptr, all_rows, val_ptr, all_values), in_block
+    return (cols[:k].copy(), row_ptr[:k + 1].copy(), rows[:row_ptr[k]].copy(), val_ptr[:k + 1].copy(),
+            values[:val_ptr[k]].copy()), in_block
 
 
 def _without(ptr: np.ndarray, idx: np.ndarray, val: np.ndarray, drop: np.ndarray) -> tuple:
