@@ -13,7 +13,7 @@ description: >
   m_eff v' = min(F_max, P / v) - R(v)); then the speed loop settles. Measured: 99 % of 80 km/h
   at 38.7 s; the whole ride 100 s of wall time on 2 cores (178 DOF, 1 474 560 steps; `/solver` of
   the result shows the progress per chunk); with the frame and both housings elastic (`modelkit run
-  accel_ride_elastic_frame --impl '*.housing=elastic'`, 496 DOF) 200 s. Detail studies by swap: accel_ride_elastic_frame,
+  accel_ride_elastic_frame --impl '*.housing=elastic'`, 496 DOF) 157-200 s. Detail studies by swap: accel_ride_elastic_frame,
   accel_ride_tapered (`base: accel_ride`).
 model: emu
 loadcase: accel_ride_80kmh
