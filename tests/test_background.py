@@ -55,7 +55,15 @@ def test_the_producer_stops_when_the_consumer_stops() -> None:
     assert not any(t.name == "producer" and t.is_alive() for t in threading.enumerate())
 
 
-def test_a_ctrl_c_is_raised_by_the_check_even_while_the_consumer_waits() -> None:
+@pytest.fixture
+def python_sigint_handler():
+    """Python's own SIGINT handler for the test (a background job starts with SIGINT ignored)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
+def test_a_ctrl_c_is_raised_by_the_check_even_while_the_consumer_waits(python_sigint_handler) -> None:
     def slow():
         for k in range(100):
             yield k
@@ -71,7 +79,7 @@ def test_a_ctrl_c_is_raised_by_the_check_even_while_the_consumer_waits() -> None
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
 
 
-def test_a_ctrl_c_inside_a_finaliser_is_not_lost() -> None:
+def test_a_ctrl_c_inside_a_finaliser_is_not_lost(python_sigint_handler) -> None:
     # Python's own handler raises KeyboardInterrupt in whatever runs next; inside __del__ it is
     # printed as "ignored" and the run would go on. With the check, the flag outlives it.
     class Finalised:
@@ -82,3 +90,16 @@ def test_a_ctrl_c_inside_a_finaliser_is_not_lost() -> None:
     with pytest.raises(KeyboardInterrupt), interrupt_checked() as interrupt:
         Finalised()
         interrupt.check()
+
+
+def test_an_ignored_sigint_stays_ignored() -> None:
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        with interrupt_checked() as interrupt:
+            assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)
+            interrupt.check()  # does not raise
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, previous)
