@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""The bundled EMU at 60 km/h with the elastic frame and housings against the rigid one, in one process.
+"""The bundled EMU with the elastic frame and housings against the rigid one, in one process.
 
-    python benchmarks/ride.py [--t-end 0.6] [--json out.json]
+    python benchmarks/ride.py [--scenario emu_60kmh|accel_ride] [--t-end 0.6] [--json out.json]
 
-Scenario `emu_60kmh` (the regional EMU at a constant 60 km/h on an irregular track), once as
+Scenario `emu_60kmh` (the regional EMU at a constant 60 km/h on an irregular track; the motors
+nearly unloaded) or `accel_ride` (its first --t-end seconds: from rest at the full motor torque,
+the gears and bearings loaded as in most of the ride), once as
 bundled (rigid frame and housings, 178 DOF) and once with `car.motor_bogie.bogie_frame=elastic`
 and `*.housing=elastic` (496 DOF, 318 of them modal), integrated for --t-end seconds after a
 short warm-up run of each (so numba's cache is loaded and the kernels are hot). Printed for both:
@@ -73,9 +75,9 @@ def _timed(timers: Timers) -> None:
     ti.finite_difference, ti.factor, gen_alpha.integrate = differences, factors, step_loop
 
 
-def run(impl: tuple[str, ...], t_end: float, timers: Timers) -> dict:
+def run(scenario: str, impl: tuple[str, ...], t_end: float, timers: Timers) -> dict:
     kit, _ = read_kit(KIT)
-    system = resolve_scenario(kit, kit.scenarios["emu_60kmh"], list(impl))
+    system = resolve_scenario(kit, kit.scenarios[scenario], list(impl))
     system = replace(system, solver=replace(system.solver, t_end=t_end))
     assembly = assemble(system)
     for _ in ti.integrator(assembly, system.solver).chunks(0.002):  # warm-up: cache load, hot kernels
@@ -96,13 +98,15 @@ def run(impl: tuple[str, ...], t_end: float, timers: Timers) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenario", choices=["emu_60kmh", "accel_ride"], default="emu_60kmh")
     parser.add_argument("--t-end", type=float, default=0.6, help="simulated seconds (default 0.6)")
     parser.add_argument("--json", type=Path, help="write the figures to this file")
     args = parser.parse_args()
     timers = Timers()
     _timed(timers)
-    results = {"rigid": run((), args.t_end, timers), "elastic": run(ELASTIC, args.t_end, timers)}
-    print(f"emu_60kmh, {args.t_end:g} s, CPU time")
+    results = {"rigid": run(args.scenario, (), args.t_end, timers),
+               "elastic": run(args.scenario, ELASTIC, args.t_end, timers)}
+    print(f"{args.scenario}, {args.t_end:g} s, CPU time")
     print("| variant | DOF | us/step | Newton/step | updates (full) | differences s | factors s | step loop s | L + U |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name, r in results.items():

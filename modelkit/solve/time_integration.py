@@ -192,6 +192,7 @@ class GenAlpha:
         self._partial_updates = 0  # since the last full one
         self._loop_seconds = 0.0  # wall time in the compiled step loop
         self._refresh_seconds: dict[str, float] = {}  # wall time of the last refresh of each kind
+        self._ordering_seconds = 0.0  # of the present refresh: choosing the factors' ordering (once per pattern)
         self._column_updates = 0  # since the last refresh of the whole matrix
         self._varying_columns = np.zeros(0, dtype=np.int64)  # of the bodies with gear meshes and rolling bearings
         self._lu: tuple = ()  # LU arrays of the last factored matrix for the step h, and that matrix
@@ -212,14 +213,21 @@ class GenAlpha:
         known yet, no extra iterations so far, and as their allowance the cost of the next
         refresh in Newton iterations of this run."""
         started = time.perf_counter()
+        self._ordering_seconds = 0.0
         factors = self._column_update(*args) if kind == "columns" else self._factors(*args, partial=kind == "partial", **kwargs)
-        self._refresh_seconds[kind] = time.perf_counter() - started
+        # the refreshes after this one reuse its ordering: its price is left out of theirs
+        self._refresh_seconds[kind] = time.perf_counter() - started - self._ordering_seconds
         self._column_updates = self._column_updates + 1 if kind == "columns" else 0
         stats_arr[5], stats_arr[7] = 1.0, 0.0
+        stats_arr[8] = self._allowance(kind)
+        return factors
+
+    def _allowance(self, kind: str) -> float:
+        """The price of the next refresh in Newton iterations of this run (after a refresh of
+        `kind`); infinite until the step loop has timed an iteration."""
         cost = self._refresh_seconds.get(self._next_refresh(), self._refresh_seconds[kind])
         iterations = self.stats.newton_iterations
-        stats_arr[8] = cost / (self._loop_seconds / iterations) if iterations else np.inf
-        return factors
+        return cost / (self._loop_seconds / iterations) if iterations and self._loop_seconds > 0.0 else np.inf
 
     def _next_refresh(self) -> str:
         """The kind of refresh that slow convergence calls for next."""
@@ -278,9 +286,11 @@ class GenAlpha:
             self._stiffness_scale = float(np.max(np.abs(diagonal - self._mass_diagonal[rows]))) / position_per_w
         try:
             reorder = self.ordering is None
-            if reorder:
+            if reorder:  # once per run: whether the factors of the whole matrix are too dense
+                started = time.perf_counter()
                 full = factor(matrix)
                 self.sparsify = full.entries > self.DENSE_FACTORS * matrix.shape[0]
+                self._ordering_seconds += time.perf_counter() - started
             if self.sparsify:
                 if previous is None:  # the entries to drop, chosen anew at each full refresh
                     dropped = smallest_entries(matrix, self.drop_tolerance, self._modal_rows)
@@ -290,7 +300,10 @@ class GenAlpha:
             if reorder:
                 # the column permutation serves every matrix of this pattern, until the entries
                 # to drop change
-                factors = factor(matrix, sparsest_ordering(matrix))
+                started = time.perf_counter()
+                ordering = sparsest_ordering(matrix)
+                self._ordering_seconds += time.perf_counter() - started
+                factors = factor(matrix, ordering)
                 self.ordering = factors.perm_c
             else:
                 factors = factor(matrix, self.ordering)
@@ -360,6 +373,8 @@ class GenAlpha:
             self.stats.steps = int(stats_arr[1])
             self.stats.newton_iterations = int(stats_arr[0])
             self.stats.predicted_steps = int(stats_arr[6])
+            if math.isinf(stats_arr[8]):  # the first refresh of a run: now an iteration's time is known
+                stats_arr[8] = self._allowance(fresh or "full")
             if n_out == chunk_outputs:
                 yield Chunk(*buffers)
                 buffers, n_out = new_buffers(), 0
