@@ -11,7 +11,7 @@ description: >
   i^2, the gear shafts, over r^2) at 0.63 m/s^2 to the motors' corner speed (500 kW / 2.53 kN m:
   54 km/h) at 24.3 s; at 1 MW (minus Davis) the train reaches 99 % of 80 km/h at 38.6 s (the ODE
   m_eff v' = min(F_max, P / v) - R(v)); then the speed loop settles. Measured: 99 % of 80 km/h
-  at 38.7 s; the whole ride 100 s of wall time on 2 cores (178 DOF, 1 474 560 steps; `/solver` of
+  at 38.7 s; the whole ride 94-105 s of wall time on 2 cores (178 DOF, 1 474 560 steps; `/solver` of
   the result shows the progress per chunk); with the frame and both housings elastic (`modelkit run
   accel_ride_elastic_frame --impl '*.housing=elastic'`, 496 DOF) 157-200 s. Detail studies by swap: accel_ride_elastic_frame,
   accel_ride_tapered (`base: accel_ride`).
