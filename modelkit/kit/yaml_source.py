@@ -12,6 +12,12 @@ from modelkit.kit.errors import KitError, Where
 
 Loc = tuple[str | int, ...]
 
+# libyaml's parser (PyYAML's wheels carry it) composes the same nodes with the same marks about
+# ten times faster than the pure-Python one (the fresh kit index parses every file of the kit);
+# a file it refuses is parsed again by the pure-Python one, whose messages name more (the tab, the
+# alias).
+_LOADERS = (yaml.CSafeLoader, yaml.SafeLoader) if yaml.__with_libyaml__ else (yaml.SafeLoader,)
+
 
 @dataclass
 class SourceMap:
@@ -55,23 +61,27 @@ def load_yaml_text(text: str, file: Path) -> tuple[dict[str, Any], SourceMap]:
     Raises KitError with the file and line for syntax errors, duplicate keys, and a top level
     that is not a mapping.
     """
-    loader = yaml.SafeLoader(text)
-    try:
-        node = loader.get_single_node()
-        if node is None:
-            raise KitError("the file is empty", Where(file, 1))
-        smap = SourceMap(file, {(): node.start_mark.line + 1})
-        _collect_lines(node, (), smap.lines, file)
-        data = loader.construct_document(node)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = mark.line + 1 if mark is not None else 0
-        problem = exc.problem or exc.context or "invalid YAML"
-        raise KitError(f"YAML syntax error: {problem}", Where(file, line)) from None
-    except yaml.YAMLError as exc:
-        raise KitError(f"YAML error: {exc}", Where(file, 0)) from None
-    finally:
-        loader.dispose()
+    for loader_class in _LOADERS:
+        loader = loader_class(text)
+        try:
+            node = loader.get_single_node()
+            if node is None:
+                raise KitError("the file is empty", Where(file, 1))
+            smap = SourceMap(file, {(): node.start_mark.line + 1})
+            _collect_lines(node, (), smap.lines, file)
+            data = loader.construct_document(node)
+            break
+        except yaml.YAMLError as exc:
+            if loader_class is not _LOADERS[-1]:
+                continue
+            if isinstance(exc, yaml.MarkedYAMLError):
+                mark = exc.problem_mark or exc.context_mark
+                line = mark.line + 1 if mark is not None else 0
+                problem = exc.problem or exc.context or "invalid YAML"
+                raise KitError(f"YAML syntax error: {problem}", Where(file, line)) from None
+            raise KitError(f"YAML error: {exc}", Where(file, 0)) from None
+        finally:
+            loader.dispose()
     if not isinstance(data, dict):
         raise KitError(
             f"the top level must be a mapping of keys (kind: ..., ...), not a {type(data).__name__}",
