@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import asdict
-from typing import Any
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from rich.console import Console
 from rich.markup import escape
@@ -13,12 +15,12 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 from rich.tree import Tree
 
-from modelkit.kit.catalog import component_details, model_instances, to_json
 from modelkit.kit.errors import KitError, did_you_mean, display_path
-from modelkit.kit.folder import Kit
-from modelkit.kit.index import SyncReport
-from modelkit.kit.units import format_quantity
-from modelkit.mbs.system import InstanceNode, System
+
+if TYPE_CHECKING:  # the kit and the solver load on demand: commands on result files start in a fraction of the time
+    from modelkit.kit.folder import Kit
+    from modelkit.kit.index import SyncReport
+    from modelkit.mbs.system import InstanceNode, System
 
 console = Console(highlight=False, soft_wrap=False, width=160)
 error_console = Console(stderr=True, highlight=False, soft_wrap=True)
@@ -58,6 +60,10 @@ def table(title: str | None, columns: list[str], rows_: list[list[Any]]) -> Tabl
     return _table(title, columns, rows_)
 
 
+def to_json(data: Any) -> str:
+    return json.dumps(data, indent=2, default=lambda o: str(o) if isinstance(o, Path) else repr(o))
+
+
 def rows(what: str, data: list[dict[str, Any]], as_json: bool) -> None:
     if as_json:
         console.print_json(to_json(data)) if data else console.print("[]")
@@ -72,6 +78,8 @@ def _parameter_table(title: str, params: list[dict[str, Any]]) -> Table:
 
 
 def show(kit: Kit, engine: Any, what: str, name: str, as_json: bool) -> None:
+    from modelkit.kit.catalog import component_details, model_instances
+
     if what == "component":
         details = component_details(engine, name)
         if as_json:
@@ -162,6 +170,8 @@ def _instance_tree(parent: Tree, nodes: tuple[InstanceNode, ...], show_sources: 
 
 
 def system(sys_: System, params: bool, as_json: bool) -> None:
+    from modelkit.kit.units import format_quantity
+
     dof = sys_.dof
     if as_json:
         data = asdict(sys_)

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import fnmatch
-import json
-from pathlib import Path
 from typing import Any
 
 from sqlalchemy import Integer, select
@@ -116,5 +114,3 @@ def model_instances(engine: Engine) -> dict[str, list[Row]]:
     return tree
 
 
-def to_json(rows: Any) -> str:
-    return json.dumps(rows, indent=2, default=lambda o: str(o) if isinstance(o, Path) else repr(o))
