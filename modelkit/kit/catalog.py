@@ -112,5 +112,3 @@ def model_instances(engine: Engine) -> dict[str, list[Row]]:
         for inst in session.scalars(select(ModelInstanceRow).order_by(ModelInstanceRow.id)):
             tree.setdefault(inst.model, []).append(_as_row(inst))
     return tree
-
-
