@@ -65,6 +65,10 @@ CASES = [
      "excitations:\n  profile:\n    type: prescribed_rotation\n    marker: st.p.centre\n"
      "    parameters: {profile: _data/missing.csv, axis: [0, 0, 1]}", "missing.csv",
      "data file '_data/missing.csv' not found", RESOLVE),
+    ("rotation-speed-in-hertz", "loadcases/lc.yaml", "excitations:",
+     "excitations:\n  spin:\n    type: prescribed_rotation\n    marker: st.p.centre\n"
+     "    parameters: {speed: 50 Hz, axis: [0, 0, 1]}", "50 Hz",
+     "\"50 Hz\" is ambiguous for a speed of rotation (parameter unit 'rad/s')", RESOLVE),
     ("data-file-outside", "loadcases/lc.yaml", "excitations:",
      "excitations:\n  profile:\n    type: prescribed_rotation\n    marker: st.p.centre\n"
      "    parameters: {profile: ../../outside.csv, axis: [0, 0, 1]}", "outside.csv",

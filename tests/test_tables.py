@@ -73,6 +73,8 @@ def test_curves_extrapolate_with_their_end_slopes() -> None:
     ("deflection [mm], force [kN]\n0, 0\n1, x\n", 3, "not a number"),
     ("deflection [s], force [kN]\n0, 0\n1, 1\n", 1, "dimension"),
     ("0, 0\n2, 1\n1, 2\n", 0, "must increase strictly"),
+    ("deflection [mm], force [kN]\n0, 0\n1, 1, 5\n", 3, "a table row needs 2 columns (m, N), found 3"),
+    ("deflection [mm], force [kN]\n0, 0\n1\n", 3, "a table row needs 2 columns (m, N), found 1"),
 ])
 def test_bad_tables_name_file_and_line(curved_kit: Path, text: str, line: int, message: str) -> None:
     (curved_kit / "components/_data/progressive.csv").write_text(text)

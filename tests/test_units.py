@@ -64,7 +64,27 @@ def test_literal_unit_may_differ_from_declared_unit_of_same_dimension() -> None:
     assert to_si("80 km/h", "m/s") == pytest.approx(80 / 3.6, rel=1e-12)
     assert to_si("22.5 mm", "m") == pytest.approx(0.0225, rel=1e-12)
     assert to_si("1 h", "s") == pytest.approx(3600.0, rel=1e-12)
-    assert to_si("50 Hz", "rpm") == pytest.approx(50.0, rel=1e-12)  # rad/s and 1/s agree
+
+
+def test_speed_of_rotation_and_frequency_are_not_mixed() -> None:
+    # One revolution per second is 60 rpm = 2 pi rad/s (ISO 80000-3, item 3-17.2); pint, with the
+    # radian dimensionless, would read "50 Hz" for an rpm parameter as 50 rad/s = 477 rpm.
+    assert to_si("50 rps", "rpm") == pytest.approx(2 * math.pi * 50, rel=1e-12)
+    assert to_si("3000 rpm", "rad/s") == pytest.approx(2 * math.pi * 50, rel=1e-12)
+    assert to_si("50 rad/s", "rpm") == pytest.approx(50.0, rel=1e-12)
+    with pytest.raises(UnitError) as info:
+        to_si("50 Hz", "rpm")
+    assert str(info.value) == ('"50 Hz" is ambiguous for a speed of rotation (parameter unit \'rpm\'): Hz counts '
+                               'cycles, one revolution is 2 pi rad; write "50 rps" (3000 rpm) or the speed in rad/s')
+    with pytest.raises(UnitError, match="1/s counts cycles"):
+        to_si("314 1/s", "rad/s")
+    with pytest.raises(UnitError) as info:
+        to_si("300 rpm", "kHz")
+    assert str(info.value).endswith('write "5 Hz" for one cycle per revolution')
+    # within one side nothing changes: frequencies among themselves, angles among themselves
+    assert to_si("2 kHz", "Hz") == pytest.approx(2000.0, rel=1e-12)
+    assert to_si("90 deg/s", "rad/s") == pytest.approx(math.pi / 2, rel=1e-12)
+    assert to_si(50, "rpm") == pytest.approx(2 * math.pi * 50 / 60, rel=1e-12)  # a bare number is in rpm
 
 
 def test_integer_and_exponent_strings_are_bare_numbers() -> None:

@@ -35,15 +35,15 @@ def read_table_lines(path: Path, units: tuple[str, ...]) -> tuple[list[tuple[flo
             continue
         cells = [c.strip() for c in text.split(",")]
         where = Where(path, number)
-        if len(cells) < columns:
-            raise KitError(f"a table row needs {columns} columns, found {len(cells)}", where)
+        if len(cells) != columns:
+            raise KitError(f"a table row needs {columns} columns ({', '.join(units)}), found {len(cells)}", where)
         try:
-            numbers = [float(c) for c in cells[:columns]]
+            numbers = [float(c) for c in cells]
         except ValueError:
             if rows or header_seen:
-                raise KitError(f"not a number in row {cells[:columns]}", where) from None
+                raise KitError(f"not a number in row {cells}", where) from None
             header_seen = True
-            for i, cell in enumerate(cells[:columns]):
+            for i, cell in enumerate(cells):
                 found = _UNIT_IN_HEADER.search(cell)
                 if found:
                     try:

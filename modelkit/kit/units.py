@@ -2,7 +2,11 @@
 
 Kit parameters are stored as plain floats in SI base units (m, kg, s, A, K, mol, cd).
 Radians count as dimensionless, so angles are stored in rad and speeds of rotation
-in rad/s: ``to_si("3000 rpm", "rpm") == 314.159...``.
+in rad/s: ``to_si("3000 rpm", "rpm") == 314.159...``. For that reason a literal in hertz or
+1/s is refused for a speed of rotation, and one in rpm or rad/s for a frequency: pint would
+take 1 Hz as 1 rad/s, where the engineer means one revolution per second, 2 pi rad/s (the
+SI Brochure, 9th ed., 2.3.1: the hertz only for periodic phenomena, rad/s for angular
+velocity; ISO 80000-3 item 3-17.2 counts a rotational frequency in revolutions per second).
 
 Offset units (degC, degF) denote absolute temperatures: ``to_si("20 degC", "K")`` is
 293.15.  Inside compound units pint reads them as differences ("degC/s" == "K/s").
@@ -28,6 +32,7 @@ ureg.define("newton_meter = newton * meter = Nm")
 # A leading decimal number, as written in YAML literals such as "2.1e5 N/mm".
 _NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?")
 _TEMPERATURE = ureg.parse_units("K").dimensionality
+_FREQUENCY = ureg.parse_units("Hz").dimensionality
 
 
 class UnitError(ValueError):
@@ -42,6 +47,7 @@ class _Unit:
     base: pint.Unit  # SI base units of the same dimension
     dimensionality: pint.util.UnitsContainer
     factor: float | None  # SI magnitude of one `unit`; None for offset units (degC)
+    angle: float  # power of the radian in the unit (rpm, rad/s: 1; Hz, 1/s: 0; N*m/rad: -1)
 
     def to_si(self, magnitude: float) -> float:
         if self.factor is None:
@@ -66,7 +72,19 @@ def _parse(unit: str) -> _Unit:
                 f"logarithmic unit {unit!r} is not supported; give the ratio with unit '1'"
             )
         factor = None
-    return _Unit(parsed, one_si.units, parsed.dimensionality, factor)
+    angle = dict(ureg.Quantity(1.0, parsed).to_root_units().unit_items()).get("radian", 0)
+    return _Unit(parsed, one_si.units, parsed.dimensionality, factor, angle)
+
+
+def _cycles_or_radians(value: str, magnitude: float, source: _Unit, unit: str, literal_unit: str) -> str:
+    """The message for a frequency given where a speed of rotation is meant, or the reverse."""
+    if source.angle:
+        revolutions = source.to_si(magnitude) / (2.0 * math.pi)
+        return (f'"{value}" is a speed of rotation, parameter unit {unit!r} a frequency: write '
+                f'"{revolutions:.6g} Hz" for one cycle per revolution')
+    return (f'"{value}" is ambiguous for a speed of rotation (parameter unit {unit!r}): {literal_unit} '
+            f'counts cycles, one revolution is 2 pi rad; write "{magnitude:.6g} rps" '
+            f'({60.0 * magnitude:.6g} rpm) or the speed in rad/s')
 
 
 def _lookup(unit: str, literal: str | None = None) -> _Unit:
@@ -122,6 +140,8 @@ def to_si(value: str | float | int, unit: str) -> float:
                 f'"{value}" has dimension {source.dimensionality} '
                 f"but parameter unit {unit!r} needs {target.dimensionality}"
             )
+        if source.dimensionality == _FREQUENCY and source.angle != target.angle:
+            raise UnitError(_cycles_or_radians(value, magnitude, source, unit, literal_unit))
     elif isinstance(value, Real) and not isinstance(value, bool):
         magnitude, source = float(value), target
     else:
@@ -129,7 +149,6 @@ def to_si(value: str | float | int, unit: str) -> float:
     if not math.isfinite(magnitude):
         raise UnitError(f"value {value!r} for unit {unit!r} is not a finite number")
     return source.to_si(magnitude)
-
 
 
 def option_to_si(option: str, text: str, unit: str) -> float:
@@ -140,6 +159,7 @@ def option_to_si(option: str, text: str, unit: str) -> float:
         return to_si(text, unit)
     except ValueError as exc:
         raise KitError(f"{option}: {exc}") from None
+
 
 def from_si(value_si: float, unit: str) -> float:
     """Magnitude in `unit` of a value given in SI base units (inverse of `to_si`)."""
