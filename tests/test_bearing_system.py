@@ -65,5 +65,13 @@ def test_spinning_shaft_stays_at_its_equilibrium() -> None:
     x = np.concatenate([c.pos[:, 0, 0] for c in chunks])
     # the ball-pass frequency Z (1 - gamma) / 2 f_spin modulates the sag by the 0.8 % stiffness ripple
     assert np.abs(-x / expected_sag() - 1).max() < 0.02
+    # cage (ball-pass) rate without slip, outer ring at rest (Harris & Kotzalas ch. 8):
+    # w_c = (1 - D cos(a) / d_m) / 2 w_i = 0.41341 w_i. The run starts at the equilibrium (cage
+    # angle 0) with the full spin, which no bearing torque changes, and the shaft does not tilt, so
+    # each cage turns through w_c t up to rounding; rel. 1e-6 leaves room (a tilt of 1.4e-3 rad,
+    # cos = 1 - 1e-6, would use it up)
+    ratio = 0.5 * (1.0 - PROPS["ball_diameter"] * math.cos(PROPS["contact_angle"]) / PROPS["pitch_diameter"])
+    assert ratio == pytest.approx(0.41341, abs=1e-5)
+    time = np.concatenate([c.time for c in chunks])
     cage = np.concatenate([c.z for c in chunks])
-    assert cage[-1, 0] > 0  # the cages turn
+    assert cage[-1] == pytest.approx([ratio * spin * time[-1]] * 2, rel=1e-6)

@@ -420,13 +420,21 @@ def test_roller_bearing_finite_difference_stiffness_against_analytic_derivative(
 # ---------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("module, params", [(bb, ball_params(alpha=math.radians(10.0), pd=10e-6, damping=500.0)),
-                                            (rb, roller_params(gr=10e-6, slices=6, damping=500.0))])
-def test_kernel_on_markers_matches_the_seat_load_and_balances(module, params) -> None:
+# cage speed over inner-ring speed, rolling without slip, outer ring at rest ([H] ch. 8):
+# w_c / w_i = (1 - D cos(a) / d_m) / 2 (for the tapered bearing with its one effective angle)
+BALL_CAGE_RATIO = 0.5 * (1.0 - 19.05e-3 * math.cos(math.radians(10.0)) / 0.110)
+ROLLER_CAGE_RATIO = 0.5 * (1.0 - 14.1e-3 * math.cos(math.radians(16.0)) / 0.110)
+
+
+@pytest.mark.parametrize("module, params, cage_ratio", [
+    (bb, ball_params(alpha=math.radians(10.0), pd=10e-6, damping=500.0), BALL_CAGE_RATIO),
+    (rb, roller_params(gr=10e-6, slices=6, damping=500.0), ROLLER_CAGE_RATIO)])
+def test_kernel_on_markers_matches_the_seat_load_and_balances(module, params, cage_ratio) -> None:
     """Seat frame turned arbitrarily, the shaft displaced, tilted and spinning about its axis: the
     kernel's load on the `to` marker is A_o (F, M + d x F) of the seat-load function, the shaft body
     gets the opposite force, the total moment about the origin vanishes, a spin about the axis adds
-    no damping, and the cage angle turns at (1 - gamma)/2 of the relative spin."""
+    no damping, and the cage angle turns at (1 - D cos(a) / d_m) / 2 of the relative spin about the
+    seat axis (the spin about the tilted shaft axis times cos |theta|) to 1e-9."""
     q = np.array([30e-6, 10e-6, 15e-6, 1.5e-4, -1e-4, 0.0])
     spin_rate = 150.0
     markers, bodies, com, x_i, centre = kernel_state(q, SEAT, spin=1.3, spin_rate=spin_rate)
@@ -441,8 +449,7 @@ def test_kernel_on_markers_matches_the_seat_load_and_balances(module, params) ->
     assert np.allclose(bodies.force[0], -force, atol=1e-9 * scale) and np.allclose(bodies.force[1], force)
     moment = sum(bodies.torque[b] + np.cross(bodies.pos[b], bodies.force[b]) for b in range(2))
     assert np.abs(moment).max() < 1e-9 * scale
-    ratio = params[12] if module is bb else params[9]
-    assert zdot == pytest.approx(ratio * spin_rate, rel=1e-6)
+    assert zdot == pytest.approx(cage_ratio * spin_rate * math.cos(math.hypot(q[3], q[4])), rel=1e-9)
 
 
 def test_kernel_damping_along_a_single_loaded_contact() -> None:
@@ -456,6 +463,65 @@ def test_kernel_damping_along_a_single_loaded_contact() -> None:
     static = bb.seat_load(p, q)[0]
     # (the balls at +-90 deg just touch at zero clearance and take a share of order 1e-7)
     assert SEAT.T @ force == pytest.approx([static + c * v, 0.0, 0.0], abs=1e-6 * static)
+
+
+# The roller bearing's damping law, as documented in modelkit/mbs/elements/roller_bearing.py ("as
+# for the ball bearing", docs/kit-format.md): a convention of the kit, no standard gives one. The
+# bearing's `damping` c is split over the loaded slices in proportion to their contact stiffness
+# k_jk = dq/d delta = (10/9) k_s delta_jk^(1/9), each share acting along the roller's normal n_j on
+# its slice's approach rate: f = c sum k_jk delta_jk' n_j / sum k_jk.
+
+
+def test_roller_kernel_damping_along_a_single_loaded_roller() -> None:
+    """Tapered (a = 16 deg), four rollers, g_r = 20 um: the cone displaced along the normal n of the
+    roller at psi = 0 so that this roller is compressed by 10 um (the rollers at +-90 deg, approach
+    sin^2(a) u - g_r cos(a) / 2, stay free) and moving along n at v. Its slices take the whole
+    damping, F = (Q + c v) n, Q from Palmgren's 10 um = 2 * 3.84e-5 Q^0.9 / l^0.8 (mm, N), rel 1e-6."""
+    c, v, approach, alpha, gr, length = 800.0, 0.02, 10e-6, math.radians(16.0), 20e-6, 24.675e-3
+    p = roller_params(z=4, alpha=alpha, gr=gr, length=length, slices=6, damping=c)
+    n = np.array([math.cos(alpha), 0.0, math.sin(alpha)])
+    u = 0.5 * gr * math.cos(alpha) + approach
+    assert math.sin(alpha) ** 2 * u < 0.5 * gr * math.cos(alpha)
+    markers, bodies, *_ = kernel_state(np.concatenate([u * n, np.zeros(3)]), SEAT, velocity=SEAT @ (v * n))
+    force, _, _ = run_kernel(rb, p, markers, bodies)
+    q = (approach * 1e3 * (length * 1e3) ** 0.8 / (2 * 3.84e-5)) ** (1 / 0.9)
+    assert c * v > 1e-3 * q
+    assert SEAT.T @ force == pytest.approx((q + c * v) * n, rel=1e-6, abs=1e-6 * q)
+
+
+def test_roller_damping_of_a_tilting_cone_against_the_slice_sum() -> None:
+    """Tapered set with clearance, displaced and tilted so that the rollers carry unevenly along
+    their length (the roller at the edge of the load zone only partly), the cone moving and tilting
+    at q': the damping load seat_load(q, q') - seat_load(q) equals c sum k_jk delta_jk' (n_j,
+    p_jk x n_j) / sum k_jk over the loaded slices, delta_jk = n_j . G_jk q - g_r cos(a) / 2 and
+    delta_jk' = n_j . G_jk q' (G_jk: u = d + theta x p_jk), force and moment each within 1e-9."""
+    c, z, d, length, dm, alpha, gr, ns = 500.0, 20, 14.1e-3, 24.675e-3, 0.110, math.radians(16.0), 10e-6, 8
+    p = roller_params(z=z, d=d, length=length, dm=dm, alpha=alpha, gr=gr, slices=ns, damping=c)
+    q = np.array([20e-6, 8e-6, 6e-6, 4e-4, 6e-4, 0.0])
+    rate = np.array([0.01, -0.004, 0.002, 0.8, -0.5, 0.0])
+    cage = 0.21
+    weighted, k_sum, partly_loaded = np.zeros(6), 0.0, 0
+    for j in range(z):
+        psi = cage + 2 * math.pi * j / z
+        e_r, e_z = np.array([math.cos(psi), math.sin(psi), 0.0]), np.array([0.0, 0.0, 1.0])
+        n = math.cos(alpha) * e_r + math.sin(alpha) * e_z
+        line = -math.sin(alpha) * e_r + math.cos(alpha) * e_z
+        loaded = 0
+        for k in range(ns):
+            g = ring_map(0.5 * dm * e_r - 0.5 * d * n + (-0.5 * length + (k + 0.5) * length / ns) * line)
+            delta = n @ (g @ q) - 0.5 * gr * math.cos(alpha)
+            if delta <= 0:
+                continue
+            loaded += 1
+            k_jk = delta ** (1 / 9)  # (10/9) k_s cancels in the split
+            weighted += k_jk * (n @ (g @ rate)) * (g.T @ n)
+            k_sum += k_jk
+        partly_loaded += 0 < loaded < ns
+    assert partly_loaded > 0
+    expected = c * weighted / k_sum
+    damping_load = rb.seat_load(p, q, velocity=rate, cage_angle=cage) - rb.seat_load(p, q, cage_angle=cage)
+    for part in (slice(0, 3), slice(3, 6)):  # force (N) and moment (N m) each on its own scale
+        assert np.abs(damping_load[part] - expected[part]).max() < 1e-9 * np.abs(expected[part]).max()
 
 
 # ---------------------------------------------------------------------------------------------

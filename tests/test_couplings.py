@@ -3,10 +3,11 @@ curve, viscous coupling (seed 003). Numbers from outside the code:
 
 - wedge coupling, n linear wedges on the radius r: the sums over the wedge angles theta_k = 2 pi k / n
   (n >= 3) of cos^2 and sin^2 are n / 2, so torsion n k_t r^2, radial n (k_r + k_t) / 2, axial n k_a
-  and tilt n k_a r^2 / 2 (statics of parallel springs);
-- torsional coupling: under a static torque the twist is the inverse of the torque curve, and the
-  small oscillation of a rotor of inertia J about a preloaded point has omega = sqrt(k_t / J), k_t
-  the tangent (segment) slope of the curve there (linearised single-DOF oscillator);
+  and tilt n k_a r^2 / 2 (statics of parallel springs), and the same sums of the wedge dampers;
+- torsional coupling: the torque is M(phi) + c_t phi' (spring and damper in parallel, Kelvin-Voigt);
+  under a static torque the twist is the inverse of the torque curve, and the small oscillation of a
+  rotor of inertia J about a preloaded point has omega = sqrt(k_t / J), k_t the tangent (segment)
+  slope of the curve there (linearised single-DOF oscillator);
 - viscous coupling: a constant braking torque T gives the steady slip M^-1(T); two free inertias
   exchange angular momentum only, J1 w1 + J2 w2 = const, and end at the common speed
   (J1 w1 + J2 w2) / (J1 + J2).
@@ -59,10 +60,12 @@ def flanges(family: str, spin: float = 0.0, **props):
     return system(bodies, markers, [element("coupling", family, "a.flange", "b.flange", **props)])
 
 
-def loads_at(sys, angle: float, offset, relative, spin: float):
+def loads_at(sys, angle: float, offset, relative, spin: float, velocity=(0.0, 0.0, 0.0),
+             angular_velocity=(0.0, 0.0, 0.0)):
     """Load on hub b's flange (in hub a's axes) and the element values when both hubs are turned by
     `angle` about z and hub b is displaced by `offset` and rotated by `relative` (a rotation vector or
-    matrix), both in hub a's axes."""
+    matrix), and moves at `velocity` and turns at `angular_velocity` against hub a's spinning axes,
+    all in hub a's axes."""
     relative = np.asarray(relative, dtype=float)
     relative = rot(relative) if relative.shape == (3,) else relative
     a = assemble(sys)
@@ -73,7 +76,8 @@ def loads_at(sys, angle: float, offset, relative, spin: float):
     matrix_to_quat(ra @ relative, quat[1])
     u = np.zeros(12)
     u[5] = spin
-    u[9:12] = relative.T @ np.array([0.0, 0.0, spin])  # b spins about a's axis too
+    u[6:9] = ra @ np.asarray(velocity, dtype=float) + np.cross((0.0, 0.0, spin), pos[1])
+    u[9:12] = relative.T @ (np.array([0.0, 0.0, spin]) + angular_velocity)  # b spins about a's axis too
     work = a.new_work()
     evaluate(0.0, pos, quat, a.q0, u, a.z0, a.model, work, np.zeros(12), np.zeros(0))
     return ra.T @ work.elem_force[0], ra.T @ work.elem_torque[0], work.elem_values[0].copy()
@@ -120,6 +124,27 @@ def test_wedge_coupling_stiffness_closed_forms(angle: float, spin: float) -> Non
     assert -torque[0] / small == pytest.approx(n * k_a * r**2 / 2, rel=1e-3)
     _, torque, _ = loads_at(sys, angle, (0, 0, 0), (0, small, 0), spin)
     assert -torque[1] / small == pytest.approx(n * k_a * r**2 / 2, rel=1e-3)
+
+
+@pytest.mark.parametrize("angle, spin", [(0.0, 0.0), (-2.9, SPIN)])
+def test_wedge_coupling_damping_closed_forms(angle: float, spin: float) -> None:
+    """The wedge dampers add like the springs: a relative twist rate psi' of hub b gives the torque
+    -n c_t r^2 psi', a radial rate v the force -n (c_r + c_t) / 2 v, an axial one -n c_a v, a tilt
+    rate -n c_a r^2 / 2 (sums of cos^2 and sin^2 over the wedge angles, as for the stiffness)."""
+    c_r, c_t, c_a = damping = (3e3, 1e3, 2e3)  # N s/m
+    n, r, rate = WEDGES, RADIUS, 0.5  # rad/s or m/s
+    sys = wedges(spin, damping)
+    _, torque, _ = loads_at(sys, angle, (0, 0, 0), (0, 0, 0), spin, angular_velocity=(0, 0, rate))
+    assert torque[2] == pytest.approx(-n * c_t * r**2 * rate, rel=1e-3)
+    force, _, _ = loads_at(sys, angle, (0, 0, 0), (0, 0, 0), spin, velocity=(rate, 0, 0))
+    assert force[0] == pytest.approx(-n * (c_r + c_t) / 2 * rate, rel=1e-3)
+    assert abs(force[1]) < 1e-6 * abs(force[0])
+    force, _, _ = loads_at(sys, angle, (0, 0, 0), (0, 0, 0), spin, velocity=(0, rate, 0))
+    assert force[1] == pytest.approx(-n * (c_r + c_t) / 2 * rate, rel=1e-3)
+    force, _, _ = loads_at(sys, angle, (0, 0, 0), (0, 0, 0), spin, velocity=(0, 0, rate))
+    assert force[2] == pytest.approx(-n * c_a * rate, rel=1e-3)
+    _, torque, _ = loads_at(sys, angle, (0, 0, 0), (0, 0, 0), spin, angular_velocity=(rate, 0, 0))
+    assert torque[0] == pytest.approx(-n * c_a * r**2 / 2 * rate, rel=1e-3)
 
 
 def test_wedge_damping_is_silent_when_the_flanges_turn_together() -> None:
@@ -170,6 +195,18 @@ def test_torsional_coupling_loads_do_not_depend_on_the_spin_angle(angle: float, 
                                rtol=1e-9)
     assert values[2] == pytest.approx(tilt, rel=1e-9)
     assert values[3] == pytest.approx(math.hypot(offset[0], offset[1]), rel=1e-9)
+
+
+@pytest.mark.parametrize("angle, spin", [(0.0, 0.0), (2.2, SPIN)])
+def test_torsional_damping_adds_c_t_times_the_twist_rate(angle: float, spin: float) -> None:
+    """Torque on hub b is M(phi) + c_t phi' (phi the lead of hub a over hub b): hub b lags by the twist
+    and falls further behind at phi', a Kelvin-Voigt spring-damper in parallel."""
+    twist, lead_rate, c_t = 0.05, 4.0, 50.0  # rad, rad/s, N m s/rad
+    sys = torsional(spin, torsional_damping=c_t)
+    _, torque, values = loads_at(sys, angle, (0, 0, 0), (0, 0, -twist), spin, angular_velocity=(0, 0, -lead_rate))
+    expected = curve_torque(twist) + c_t * lead_rate
+    assert torque[2] == pytest.approx(expected, rel=1e-9)
+    assert values[1] == pytest.approx(expected, rel=1e-9)
 
 
 @pytest.mark.parametrize("brake", [300.0, 2400.0, 5200.0])
