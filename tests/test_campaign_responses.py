@@ -1,5 +1,6 @@
 """Order responses of a campaign (order_rms, order_max, resonance_speed) on a result file with a
-known order: a run-up whose 25th order has a resonance bump of known height at a known speed."""
+known order: a run-up whose 25th order has a resonance bump of known height at a known speed, on
+top of a fixed 50 Hz line (below the order's lowest frequency, 125 Hz) and white noise."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from modelkit.kit.documents import ResponseDoc
 RATE_HZ, DURATION_S = 4096.0, 4.0
 ORDER = 25.0
 PEAK_RPM, WIDTH_RPM, A0, A1 = 1500.0, 150.0, 0.2, 1.0  # m/s^2
+LINE_HZ, LINE, NOISE = 50.0, 0.5, 0.1  # the fixed line's frequency and peak amplitude, the noise's std (m/s^2)
 
 
 def _speed_rad_s(t: np.ndarray) -> np.ndarray:
@@ -30,7 +32,8 @@ def _result(path: Path) -> Path:
     omega = _speed_rad_s(t)
     angle = 2 * np.pi * (300.0 * t + 300.0 * t**2) / 60.0  # integral of omega dt
     accel = np.zeros((t.size, 3))
-    accel[:, 2] = _amplitude(omega * 60 / (2 * np.pi)) * np.cos(ORDER * angle)
+    accel[:, 2] = _amplitude(omega * 60 / (2 * np.pi)) * np.cos(ORDER * angle) + LINE * np.cos(2 * np.pi * LINE_HZ * t) \
+        + NOISE * np.random.default_rng(3).standard_normal(t.size)
     with h5py.File(path, "w") as f:
         f["time"] = t
         for name, data, unit in (("operating/motor_speed", omega, "rad/s"), ("operating/mesh_1", ORDER * omega / (2 * np.pi), "Hz"),
@@ -50,11 +53,13 @@ def test_order_responses_give_the_known_amplitude_and_resonance_speed(tmp_path: 
         "speed": ResponseDoc(measure="resonance_speed", unit="rpm", **spec),
         "overall": ResponseDoc(channel="sensors/housing/acceleration:z", measure="rms", unit="m/s^2"),
     })
-    # the RMS of a cosine of slowly varying amplitude A(t) is sqrt(mean(A^2) / 2)
+    # the RMS of a cosine of slowly varying amplitude A(t) is sqrt(mean(A^2) / 2): the order's alone,
+    # without the line and the noise (the 10 Hz filter follows the order from 125 Hz up)
     t = np.arange(0.0, DURATION_S, 1.0 / RATE_HZ)
     expected_rms = np.sqrt(np.mean(_amplitude(_speed_rad_s(t) * 60 / (2 * np.pi)) ** 2) / 2)
     assert values["rms"] == pytest.approx(expected_rms, rel=0.02)
-    assert values["overall"] == pytest.approx(expected_rms, rel=0.01)  # the signal is the order alone
+    # uncorrelated parts add in mean square: the order's, the line's A^2 / 2 and the noise's std^2
+    assert values["overall"] == pytest.approx(np.sqrt(expected_rms**2 + LINE**2 / 2 + NOISE**2), rel=0.01)
     # the largest RMS of the order: (A0 + A1) / sqrt(2), at 1500 rpm
     assert values["largest"] == pytest.approx((A0 + A1) / np.sqrt(2), rel=0.02)
     assert values["speed"] == pytest.approx(PEAK_RPM, abs=15.0)

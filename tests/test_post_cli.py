@@ -11,6 +11,7 @@ of the code)."""
 from __future__ import annotations
 
 import csv
+import shutil
 from dataclasses import replace
 from pathlib import Path
 
@@ -50,25 +51,41 @@ def post(*args: str):
     return CliRunner().invoke(app, ["post", *args], catch_exceptions=False)
 
 
-@pytest.mark.parametrize("command", [
-    ["spectrum", "housing.acceleration.z", "--from", "0.4"],
-    ["spectrogram", "housing.acceleration.z", "--segment", "0.05"],
-    ["octave", "housing.acceleration.z", "--weighting", "A"],
-    ["orders", "housing.acceleration.z", "--order", "mesh_1", "--revolutions", "2"],
-    ["vkf", "housing.acceleration.z", "--order", "mesh_1", "--order", "mesh_2", "--bandwidth", "40"],
-    ["campbell", "housing.acceleration.z", "--mode", "1300"],
-    ["transmissibility", "forces/unit.mount_lower.bushing/force:z", "housing.acceleration.z"],
-    ["contributions", "forces/unit.mount_lower.bushing/force:z", "forces/unit.mount_gear_side.bushing/force:z"],
+@pytest.mark.parametrize("command, group", [
+    (["spectrum", "housing.acceleration.z", "--from", "0.4"], "spectrum/housing.acceleration.z"),
+    (["spectrogram", "housing.acceleration.z", "--segment", "0.05"], "spectrogram/housing.acceleration.z"),
+    (["octave", "housing.acceleration.z", "--weighting", "A"], "octave/housing.acceleration.z"),
+    (["orders", "housing.acceleration.z", "--order", "mesh_1", "--revolutions", "2"], "orders/housing.acceleration.z"),
+    (["vkf", "housing.acceleration.z", "--order", "mesh_1", "--order", "mesh_2", "--bandwidth", "40"],
+     "vkf/housing.acceleration.z"),
+    (["campbell", "housing.acceleration.z", "--mode", "1300"], "campbell/housing.acceleration.z"),
+    (["transmissibility", "forces/unit.mount_lower.bushing/force:z", "housing.acceleration.z"],
+     "transmissibility/unit.mount_lower.bushing_force_z-housing.acceleration.z"),
+    (["contributions", "forces/unit.mount_lower.bushing/force:z", "forces/unit.mount_gear_side.bushing/force:z"],
+     "contributions/2_forces"),
 ])
-def test_every_command_writes_its_figure_numbers_and_group(run: Path, command: list[str], tmp_path: Path) -> None:
+def test_every_command_writes_its_figure_numbers_and_group(run: Path, command: list[str], group: str,
+                                                           tmp_path: Path) -> None:
+    """The group is /post/<tool>/<label> (modelkit/post/tools.py): the label is the channel without
+    its group prefix, characters other than A-Z a-z 0-9 _ . - as _ (<reference>-<response> for a
+    transmissibility, <n>_forces for contributions); it holds the CSV's columns with their units."""
+    result_file = tmp_path / "runup.h5"
+    shutil.copy(run, result_file)  # a fresh copy: no group of another command in it
     png, table = tmp_path / "out.png", tmp_path / "out.csv"
-    result = post(command[0], str(run), *command[1:], "--plot", str(png), "--csv", str(table))
+    result = post(command[0], str(result_file), *command[1:], "--plot", str(png), "--csv", str(table))
     assert result.exit_code == 0, result.output
     assert png.stat().st_size > 10_000 and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    header = table.read_text().splitlines()[0]
-    assert "[" in header and "]" in header  # every column states its unit
-    with open_result(run) as r:
-        assert any(p.startswith("post/") for p, *_ in r.channels())
+    header, *rows = list(csv.reader(table.open()))
+    with open_result(result_file) as r:
+        held = {p.rpartition("/")[2] for p, *_ in r.channels() if p.startswith(f"post/{group}/")}
+        assert held, f"no group /post/{group}"
+        for title, column in zip(header, np.array(rows, dtype=float).T):
+            name, unit = title.removesuffix("]").split(" [")  # every column states its unit: `name [unit]`
+            # the spectrogram's CSV holds the largest amplitude over time of the map in its group
+            stored = r[f"post/{group}/{name if name in held else name.removeprefix('max_')}"]
+            assert unit == stored.unit
+            np.testing.assert_allclose(column, stored.data if stored.data.ndim == 1 else stored.data.max(axis=1),
+                                       rtol=1e-8)  # the CSV keeps 9 digits
 
 
 def test_order_cut_of_the_mesh_order_peaks_where_the_housing_resonates(run: Path, tmp_path: Path) -> None:
@@ -135,8 +152,6 @@ def test_report_writes_a_page_with_its_figures(run: Path, tmp_path: Path) -> Non
 
 def test_spectrum_overlays_a_variant_and_states_its_level_difference(run: Path, tmp_path: Path) -> None:
     """A variant whose housing moves twice as much is 20 lg 2 = +6.0 dB at every line."""
-    import shutil
-
     import h5py
 
     variant = tmp_path / "doubled.h5"

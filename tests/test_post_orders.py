@@ -106,6 +106,26 @@ def test_order_tracking_recovers_both_amplitudes_over_speed():
     assert np.isnan(empty[0]) and np.isfinite(empty[1])
 
 
+def test_order_cut_reads_an_order_between_two_bins_at_its_full_amplitude():
+    # order 12.0625 (e.g. a motor's electrical order under slip) lies half way between the bins 12
+    # and 12.125 of 8-revolution blocks; a Hann window reads a sinusoid half a bin off at
+    # sin(pi / 2) / (pi / 2) / (1 - 1 / 4) = 0.849 of its amplitude (scalloping loss 1.42 dB, Harris
+    # 1978, Table 1), so only an evaluation at the exact order reads the full amplitude
+    y, speed, _ = runup(noise_std=0.02)
+    t = y.time
+    theta = TWO_PI_60 * (N0 * t + (N1 - N0) * t ** 2 / (2.0 * T))
+    amplitude, order = 0.8, 12.0625
+    between = Signal(t, y.values + amplitude * np.cos(order * theta + 0.7), y.unit, y.name)
+    a = resample_to_angle(between, speed, max_order=40.0)
+    cut = order_cuts(a, [Order("el", order, "motor_speed")], revolutions=8.0)[0]
+    inner = inner_speeds(cut.speed_rpm)
+    np.testing.assert_allclose(cut.amplitude[inner], amplitude, rtol=0.02)
+    m = order_map(a, revolutions=8.0)
+    for k in (12.0, 12.125):  # the neighbouring bins of the map read the scalloped amplitude
+        np.testing.assert_allclose(m.amplitude[inner, np.argmin(np.abs(m.orders - k))],
+                                   amplitude * np.sinc(0.5) / 0.75, rtol=0.02)
+
+
 def test_order_map_holds_the_orders_on_their_bins():
     y, speed, _ = runup(noise_std=0.02)
     a = resample_to_angle(y, speed, max_order=40.0)
