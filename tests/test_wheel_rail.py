@@ -13,6 +13,8 @@ Numbers from outside the code:
   nu = 0.25: C11 = 4.12, C22 = 3.67 (Kalker 1990, table E.3; also a/b = 0.5: 3.62, 3.01 and
   a/b = 2: 5.10, 4.90);
 - Coulomb's limit mu N; Polach's small-creep slope (k_A + k_S) / 2 times Kalker's (Polach 2005);
+  Polach's creep force law (Vehicle System Dynamics 33 (suppl.) (1999) 728) inverted for the creepage;
+- Hertz's stiffness dN/ddelta = 1.5 N / delta and the damping 2 zeta sqrt(k m) of an oscillator;
 - Newton for a driven wheelset carrying a mass; Davis's balance A + B v + C v^2 + m g i = F.
 """
 
@@ -31,6 +33,7 @@ from modelkit.mbs.assembly import assemble
 from modelkit.mbs.elements import running_resistance as rr
 from modelkit.mbs.elements import wheel_rail as wr
 from modelkit.mbs.families import FAMILIES
+from modelkit.mbs.kinematics import BodyStates, Markers
 from modelkit.mbs.system import Body
 from modelkit.solve.time_integration import integrator
 
@@ -60,11 +63,25 @@ def e_star(e: float = E_STEEL, nu: float = NU_STEEL) -> float:
     return 1.0 / (2 * (1 - nu ** 2) / e)
 
 
-def params(**given) -> np.ndarray:
-    """A packed parameter row of one contact (family defaults, then `given`), ground rail."""
+def params(reduced_mass: float = math.inf, **given) -> np.ndarray:
+    """A packed parameter row of one contact (family defaults, then `given`) between bodies of the
+    reduced mass `reduced_mass` (inf: neither moves)."""
     props = {n: p.default for n, p in FAMILIES["wheel_rail"].properties.items() if not p.required}
     props.update(rolling_radius=R0, **given)
-    return np.array(wr.pack(props, math.inf, lambda rows, strictly_increasing=False: (0.0, 0.0)))
+    return np.array(wr.pack(props, reduced_mass, lambda rows, strictly_increasing=False: (0.0, 0.0)))
+
+
+def normal_force(p: np.ndarray, delta: float, rate: float) -> float:
+    """N from the element kernel for a wheel (body row 0, not turning) whose centre lies r0 - delta
+    above a ground rail (row 1) and moves down at `rate` (the approach rate delta')."""
+    markers = Markers(np.array([0, 1]), np.zeros((2, 3)), np.array([AXLE, np.eye(3)]))
+    bodies = BodyStates(np.array([[0.0, 0.0, R0 - delta], [0.0, 0.0, 0.0]]), np.array([np.eye(3)] * 2),
+                        np.array([[0.0, 0.0, -rate], [0.0, 0.0, 0.0]]), np.zeros((2, 3)), np.zeros((2, 3)),
+                        np.zeros((2, 3)))
+    values = np.zeros((1, 4))
+    wr.forces(np.array([1]), np.array([0]), p[None], np.array([0]), markers, bodies, np.zeros(1), np.zeros(1),
+              np.zeros((1, 3)), np.zeros((1, 3)), values)
+    return values[0, 0]
 
 
 # --- contact law ---------------------------------------------------------------------------------
@@ -131,6 +148,26 @@ def test_small_creep_gives_kalker_linear_slope() -> None:
                      adhesion_reduction=0.6, slip_reduction=0.2)
     fx_r, _ = wr.creep_forces(xi, 0.0, load_n, a, a, 0.0, reduced)
     assert fx_r / fx == pytest.approx(0.4, rel=1e-3)
+
+
+def test_contact_damping_follows_the_hertz_stiffness_and_the_reduced_mass() -> None:
+    # Hertz N = C_H delta^1.5 (Johnson, as above) is stiff by k = dN/ddelta = 1.5 N / delta; the
+    # damping c = 2 zeta sqrt(k m) gives the contact oscillator of the two bodies vibrating against
+    # each other (reduced mass m = m_w m_r / (m_w + m_r)) the damping ratio zeta (family default 0.05)
+    load_n, m_wheel, m_rail, rate = 40e3, 1500.0, 200.0, 0.1
+    _, _, delta = johnson_hertz(load_n, 1 / (2 * R0), 1 / (2 * 0.3), e_star())
+    m = m_wheel * m_rail / (m_wheel + m_rail)
+    c = 2 * 0.05 * math.sqrt(1.5 * load_n / delta * m)
+    p = params(reduced_mass=m)
+    assert normal_force(p, delta, 0.0) == pytest.approx(load_n, rel=1e-9)
+    assert normal_force(p, delta, rate) == pytest.approx(load_n + c * rate, rel=1e-9)
+    # c ~ k^(1/2) ~ delta^(1/4): at delta / 16 the spring carries N / 64 and the damping halves
+    assert normal_force(p, delta / 16, rate) == pytest.approx(load_n / 64 + c / 2 * rate, rel=1e-9)
+    # the contact never pulls: a fast separation leaves no force
+    assert normal_force(p, delta, -10 * load_n / c) == 0.0
+    # a constant `damping` replaces the ratio
+    assert normal_force(params(reduced_mass=m, damping=2e5), delta, rate) == pytest.approx(load_n + 2e5 * rate,
+                                                                                           rel=1e-9)
 
 
 def test_creep_force_saturates_at_mu_n() -> None:
@@ -223,10 +260,23 @@ def test_driven_wheelset_accelerates_as_newton_says(method: str) -> None:
     expected = torque / R0 / (WS_MASS + CAR_MASS + WS_J / R0 ** 2)
     assert acc_car == pytest.approx(expected, rel=1e-2)
     assert acc_ws == pytest.approx(expected, rel=1e-2)
-    # the wheels roll: creepage small and positive (traction), the load shared by both wheels
+    # the wheels roll with the creepage xi = (v - r0 omega) / v, negative under traction (the wheel
+    # turns faster than it rolls), that Polach's law (1999, k_A = k_S = 1) needs for the creep force
+    # F = m a / 2 of each wheel at its load N = W / 2:
+    #   F = 2 mu N / pi (eps / (1 + eps^2) + atan(eps)),  eps = pi G a b C11 |xi| / (4 mu N)
+    # (Polach's eps = 2/3 C pi a^2 b |xi| / (mu N), C = 3/8 G C11 / a); a, b from Hertz (Johnson), C11
+    # from Kalker's table E.3 (a > b: b/a = 0.7: 4.54 at nu = 0.25, 5.58 at 0.5; b/a = 0.8: 4.36, 5.42)
+    mu, wheel_load = 0.35, (WS_MASS + CAR_MASS) * G / 2
+    creep_force = (WS_MASS + CAR_MASS) * expected / 2
+    a, b, _ = johnson_hertz(wheel_load, 1 / (2 * R0), 1 / (2 * 0.3), e_star())
+    c11 = np.interp(b / a, (0.7, 0.8), [np.interp(NU_STEEL, (0.25, 0.5), row) for row in ((4.54, 5.58), (4.36, 5.42))])
+    eps = brentq(lambda e: 2 * mu * wheel_load / math.pi * (e / (1 + e * e) + math.atan(e)) - creep_force, 0.0, 1.0)
+    xi = -4 * mu * wheel_load * eps / (math.pi * E_STEEL / (2 * (1 + NU_STEEL)) * a * b * c11)
+    rolling = (u[late, 0] - R0 * u[late, 4]) / u[late, 0]
+    assert rolling.mean() == pytest.approx(xi, rel=2e-3)
     values = out["values"]
-    creep = values[late][:, 0, 2]
-    assert -5e-3 < creep.mean() < 0.0  # traction: the wheel turns faster than it rolls
+    assert values[late][:, 0, 2].mean() == pytest.approx(xi, rel=2e-3)  # the reported creepage
+    # the load shared by both wheels
     normal = values[late][:, 0, 0] + values[late][:, 1, 0]
     assert normal.mean() == pytest.approx((WS_MASS + CAR_MASS) * G, rel=1e-3)
     traction = values[late][:, 0, 1] + values[late][:, 1, 1]

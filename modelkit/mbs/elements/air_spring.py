@@ -45,7 +45,7 @@ from modelkit.mbs.rotations import JIT, mul_vec
 
 GAS_CONSTANT_AIR = 287.05  # J/(kg K), dry air (ISO 2533)
 
-# params columns: K (6), D (6), A_e, g, V10, V2, p0, p_atm, n, rho0, c_l, c_q, sealed, dp_c^2 rho^2
+# params columns: K (6), D (6), A_e, g, V10, V2, p0, p_atm, n, rho0, c_l, c_q, sealed, dp_c rho
 N_PARAMS = 24
 AREA, GRADIENT, V1, V2, P0, P_ATM, EXPONENT, RHO0, C_LAM, C_QUAD, SEALED, DP_CRIT = range(12, 24)
 
