@@ -10,23 +10,30 @@ loadcases/_data/seed001/seed001_bogie_noise.yaml; modelkit/linear/noise_chain.py
 - the modal route with the modal correction (seed 001 eq. 4-6, modes to twice the band top)
   against the direct solution at the chain's frequencies (< 1 % of each channel's peak);
 - `modelkit noise` writes the band table and three PNGs; a mistake in the study exits 2 with
-  file and line and writes nothing.
+  file and line and writes nothing;
+- the whole study (run_noise_study) on two identical wheels, each a mass on a vertical spring to
+  the ground, on a rail of constant receptance, against the closed forms: the static wheel load
+  (statics with the Hertz law), the filtered roughness at f = v / lambda, the contact force of
+  eq. 7, the transmitted force and the interior noise of the two uncorrelated wheels (eq. 11-12:
+  +3.01 dB over one wheel).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
-from conftest import Cli
+from conftest import Cli, write_kit
 from modelkit.kit.index import open_kit
 from modelkit.linear.linearize import linearize
 from modelkit.linear.frequency_response import response
-from modelkit.linear.noise_chain import band_frequencies, study_model
+from modelkit.linear.noise_chain import band_frequencies, run_noise_study, study_model
 from modelkit.linear.noise_study import read_noise_study
 from modelkit.linear.operating_point import operating_point
 from modelkit.mbs.system import AnalysisInput
@@ -138,3 +145,156 @@ def test_frf_analyses_use_the_bushing_tables(model) -> None:
     assert len(linear.frequency_dependent_outputs) == 2  # the traction-bar force outputs
     # the bars' damping: 20 kN s/m in the time domain, eta k' from the table: |k| about 6 times smaller at 200 Hz
     assert np.all(np.abs(with_tables) < 0.4 * np.abs(without))
+
+
+# Two identical wheels, each a mass on a vertical spring to the ground (stiff laterally and in
+# rotation), standing on a ground rail marker; a rail of constant receptance; one noise transfer
+# function for both springs. SI units.
+M, K_S, C_S = 600.0, 1.2e6, 2e3  # wheel mass, its suspension's vertical stiffness and damping
+R0 = 0.3  # rolling radius of the straight tread = rail head radius: a circular Hertz contact
+SPEED = 60 / 3.6  # 60 km/h
+ROUGHNESS = ((0.08, 0.0), (0.1, 20.0), (0.125, 0.0))  # wavelength, level dB re 1 um: a peak at 0.1 m
+RAIL = 1 / (0.8e9 * (1 + 0.5j))  # m/N: a rail spring of 0.8 GN/m with loss factor 0.5
+NTF = 0.02 + 0.01j  # Pa/N
+BAND_NUMBERS = np.arange(-10, -5)  # 100 Hz .. 250 Hz
+SPRUNG_WHEELS = {
+    "components/sprung_wheel/component.yaml": """
+        kind: component
+        schema: 1
+        default: rigid
+        markers:
+          centre: {description: wheel centre}
+        """,
+    "components/sprung_wheel/rigid/implementation.yaml": f"""
+        kind: implementation
+        schema: 1
+        bodies:
+          wheel:
+            mass: {M}
+            inertia: [20, 40, 20]
+        markers:
+          centre: {{body: wheel}}
+          axle: {{body: wheel, rotation: [-90, 0, 0]}}
+          seat: {{body: ground}}
+          rail: {{body: ground, position: [0, 0, {-R0}]}}
+        elements:
+          suspension:
+            type: bushing
+            from: seat
+            to: centre
+            parameters:
+              stiffness: [1e7, 1e7, {K_S}, 1e6, 1e6, 1e6]
+              damping: [0, 0, {C_S}, 0, 0, 0]
+          contact:
+            type: wheel_rail
+            from: rail
+            to: axle
+            parameters: {{rolling_radius: {R0}, rail_profile_radius: {R0}}}
+        """,
+    "models/two_wheels.yaml": f"""
+        kind: model
+        schema: 1
+        instances:
+          w1: {{component: sprung_wheel, position: [0, 0.75, {R0}]}}
+          w2: {{component: sprung_wheel, position: [0, -0.75, {R0}]}}
+        """,
+    "loadcases/dead_weight.yaml": f"""
+        kind: loadcase
+        schema: 1
+        gravity: [0, 0, -{G}]
+        """,
+    "scenarios/two_wheels.yaml": """
+        kind: scenario
+        schema: 1
+        model: two_wheels
+        loadcase: dead_weight
+        solver: {t_end: 0.1 s}
+        analysis:
+          type: frf
+          at: static
+          outputs:
+            w1_z: {element: w1.suspension, quantity: force, direction: [0, 0, 1]}
+            w2_z: {element: w2.suspension, quantity: force, direction: [0, 0, 1]}
+        """,
+    "study/study.yaml": """
+        kind: noise_study
+        schema: 1
+        scenario: two_wheels
+        speed: 60 km/h
+        fmin: 100 Hz
+        fmax: 250 Hz
+        points_per_band: 1
+        roughness: roughness.csv
+        rail: {model: table, vertical_receptance: rail.csv, lateral_receptance: rail.csv}
+        wheels: {w1: w1.contact, w2: w2.contact}
+        transfer_functions: {w1_z: ntf.csv, w2_z: ntf.csv}
+        """,
+    "study/roughness.csv": "wavelength [m], level\n" + "".join(f"{w}, {L}\n" for w, L in ROUGHNESS),
+    "study/rail.csv": f"frequency [Hz], real [m/N], imag [m/N]\n1, {RAIL.real}, {RAIL.imag}\n"
+                      f"1e4, {RAIL.real}, {RAIL.imag}\n",
+    "study/ntf.csv": f"frequency [Hz], real [Pa/N], imag [Pa/N]\n1, {NTF.real}, {NTF.imag}\n"
+                     f"1e4, {NTF.real}, {NTF.imag}\n",
+}
+
+
+@pytest.fixture(scope="module")
+def sprung_wheels(tmp_path_factory):
+    root = write_kit(tmp_path_factory.mktemp("sprung_wheels"), SPRUNG_WHEELS)
+    return run_noise_study(read_noise_study(root / "study" / "study.yaml"), open_kit(root)[0])
+
+
+def _by_hand() -> dict[str, np.ndarray | float]:
+    """One wheel of SPRUNG_WHEELS at the band centres, from the inputs."""
+    # Hertz, a circular contact (equal radii R0 along and across): the sphere-on-plane law
+    # P = 4/3 E* sqrt(R0) delta^1.5, a = sqrt(R0 delta), E* = E / (2 (1 - nu^2)), steel 210 GPa, 0.3
+    # (Johnson, Contact Mechanics (1985), eq. 4.22-4.23)
+    c_h = 4 / 3 * 210e9 / (2 * (1 - 0.3 ** 2)) * math.sqrt(R0)
+    # statics: the wheel centre starts R0 above the rail with the spring relaxed and sinks by delta,
+    # M g = C_H delta^1.5 + K_S delta
+    delta = brentq(lambda d: c_h * d ** 1.5 + K_S * d - M * G, 0.0, 1e-3, xtol=1e-18, rtol=1e-14)
+    k_h = 1.5 * c_h * math.sqrt(delta)  # dP / d delta
+    # one point per band, at the exact mid-band frequency f_m = 1 kHz 10^(x/10) (IEC 61260-1, base 10)
+    f = 1000.0 * 10.0 ** (BAND_NUMBERS / 10)
+    omega = 2 * np.pi * f
+    # roughness at the wavelength v / f, its level interpolated in log wavelength, times the Hertz
+    # contact filter 3 |sin ka - ka cos ka| / (ka)^3 (docs/linear-analyses.md; Thompson, Railway Noise
+    # and Vibration (2009), ch. 5)
+    wavelength = SPEED / f
+    level = np.interp(np.log(wavelength), np.log([w for w, _ in ROUGHNESS]), [L for _, L in ROUGHNESS])
+    ka = 2 * np.pi / wavelength * math.sqrt(R0 * delta)
+    r = 1e-6 * 10 ** (level / 20) * 3 * np.abs(np.sin(ka) - ka * np.cos(ka)) / ka ** 3
+    # seed 001 eq. 7 with scalar receptances (the vertical motion of a mass on a spring at its centre
+    # of mass is uncoupled from the lateral and roll motion): the wheel 1 / d, d = K_S + i w C_S - w^2 M,
+    # the rail RAIL, the contact 1 / k_H (for a rigid rail F = k_H r d / (d + k_H),
+    # tests/test_wheel_rail_receptance.py)
+    d = K_S + 1j * omega * C_S - omega ** 2 * M
+    contact = r / (1 / d + RAIL + 1 / k_h)
+    # the spring passes (K_S + i w C_S) x to the ground, x = F / d
+    transmitted = (K_S + 1j * omega * C_S) * contact / d
+    return {"load": c_h * delta ** 1.5, "roughness": r, "contact": contact, "transmitted": transmitted}
+
+
+def test_noise_study_contact_force_against_eq_7(sprung_wheels) -> None:
+    hand = _by_hand()
+    assert sprung_wheels.wheel_loads == pytest.approx({"w1": hand["load"], "w2": hand["load"]}, rel=1e-6)
+    for wheel in ("w1", "w2"):
+        force = sprung_wheels.contact_force[wheel]
+        np.testing.assert_allclose(force[:, 0], np.abs(hand["contact"]), rtol=1e-6)
+        assert np.all(force[:, 1] < 1e-9 * force[:, 0])  # no vertical-lateral coupling, no lateral roughness
+        np.testing.assert_allclose(sprung_wheels.blocked_force[f"{wheel}_z"], np.abs(hand["transmitted"]), rtol=1e-6)
+
+
+def test_noise_study_roughness_band_at_speed_over_wavelength(sprung_wheels) -> None:
+    np.testing.assert_allclose(sprung_wheels.roughness, _by_hand()["roughness"], rtol=1e-6)
+    # the roughness peak at 0.1 m lies at v / lambda = 166.7 Hz: in the 160 Hz band (141-178 Hz)
+    assert sprung_wheels.band_set.mid[np.argmax(sprung_wheels.roughness)] == pytest.approx(158.5, abs=0.1)
+
+
+def test_noise_study_uncorrelated_wheels_add_in_power(sprung_wheels) -> None:
+    one_wheel = np.abs(NTF * _by_hand()["transmitted"])  # seed 001 eq. 11, one path
+    for wheel in ("w1", "w2"):
+        np.testing.assert_allclose(sprung_wheels.wheel_pressure[wheel], one_wheel, rtol=1e-6)
+    np.testing.assert_allclose(sprung_wheels.pressure, math.sqrt(2) * one_wheel, rtol=1e-6)  # eq. 12
+    # two equal uncorrelated sources: +10 lg 2 = 3.01 dB (tests/test_interior_noise.py)
+    gain = 20 * np.log10(sprung_wheels.pressure / sprung_wheels.wheel_pressure["w1"])
+    np.testing.assert_allclose(gain, 3.01, atol=0.01)
