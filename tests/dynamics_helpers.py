@@ -196,3 +196,24 @@ def gen_alpha_sdof(omega: float, zeta: float, h: float, rho_inf: float) -> tuple
     lam = lam[np.argmax(np.abs(lam.imag))]  # the oscillatory pair
     s = np.log(lam) / h
     return abs(s), -s.real / abs(s)
+
+
+def chung_hulbert_amplification(omega_h: float, rho_inf: float) -> np.ndarray:
+    """One-step amplification matrix of (x, h v, h^2 a) for x'' + omega^2 x = 0 of the
+    generalised-alpha method as Chung & Hulbert (1993, J. Appl. Mech. 60, 371) define it, with
+    the equation of motion at the intermediate instants:
+        x_{n+1} = x_n + h v_n + h^2 ((1/2 - beta) a_n + beta a_{n+1})
+        v_{n+1} = v_n + h ((1 - gamma) a_n + gamma a_{n+1})
+        (1 - alpha_m) a_{n+1} + alpha_m a_n + omega^2 ((1 - alpha_f) x_{n+1} + alpha_f x_n) = 0
+    and their parameters for the spectral radius rho_inf at omega h -> infinity:
+    alpha_m = (2 rho_inf - 1) / (rho_inf + 1), alpha_f = rho_inf / (rho_inf + 1),
+    gamma = 1/2 - alpha_m + alpha_f, beta = (1 - alpha_m + alpha_f)^2 / 4.
+    """
+    am = (2 * rho_inf - 1) / (rho_inf + 1)
+    af = rho_inf / (rho_inf + 1)
+    gamma = 0.5 - am + af
+    beta = 0.25 * (1 - am + af) ** 2
+    w2 = omega_h ** 2
+    lhs = np.array([[1, 0, -beta], [0, 1, -gamma], [w2 * (1 - af), 0, 1 - am]], dtype=float)
+    rhs = np.array([[1, 1, 0.5 - beta], [0, 1, 1 - gamma], [-w2 * af, 0, -am]], dtype=float)
+    return np.linalg.solve(lhs, rhs)

@@ -74,10 +74,12 @@ def axial_run():
 def test_chain_agrees_with_exudyn_and_the_exact_solution(axial_run) -> None:
     t, z, stats = axial_run
     assert t[-1] == pytest.approx(1.0)
-    assert z[-1] == pytest.approx(EXUDYN_Z_LAST, rel=1e-3)
-    assert z[-1] == pytest.approx(exact_axial_displacement(1.0), rel=1e-3)
-    # the dynamic part alone (the static sag is 3.4 mm of it) within 1 % at a few instants
+    # the static sag is 3.39 mm of the 3.41 mm: the dynamic part alone (17 um at 1 s) agrees with
+    # Exudyn's (same scheme and step) within 1e-5 of itself
     static = exact_axial_displacement(0.0)
+    assert z[-1] - static == pytest.approx(EXUDYN_Z_LAST - static, rel=1e-5)
+    assert z[-1] == pytest.approx(exact_axial_displacement(1.0), rel=1e-3)
+    # and with the exact solution within 1 % at a few instants
     for instant in (0.25, 0.5, 0.75):
         k = int(round(instant * 1e4))
         assert z[k] - static == pytest.approx(exact_axial_displacement(t[k]) - static, rel=1e-2, abs=1e-7)

@@ -22,6 +22,7 @@ from modelkit.mbs.system import SolverSettings, System
 from dynamics_helpers import (
     body,
     bushing,
+    chung_hulbert_amplification,
     diag,
     drive,
     element,
@@ -49,6 +50,17 @@ def _peaks(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     p = 0.5 * (ym - yp) / (ym - 2 * y0 + yp)
     dt = t[1] - t[0]
     return t[i] + p * dt, y0 - 0.25 * (ym - yp) * p
+
+
+def _step_factors(*samples: np.ndarray) -> np.ndarray:
+    """Per-step factors of the modes of sampled signals from a linear one-step scheme with three
+    state variables (Prony's method): by Cayley-Hamilton every state component obeys
+    y_{n+3} = p1 y_{n+2} + p2 y_{n+1} + p3 y_n, fitted by least squares over all the signals;
+    the factors are the roots of lambda^3 - p1 lambda^2 - p2 lambda - p3."""
+    rows = np.concatenate([np.column_stack([y[2:-1], y[1:-2], y[:-3]]) for y in samples])
+    rhs = np.concatenate([y[3:] for y in samples])
+    p, *_ = np.linalg.lstsq(rows, rhs, rcond=None)
+    return np.roots([1.0, -p[0], -p[1], -p[2]])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -99,6 +111,41 @@ def test_single_mass_free_decay_frequency_and_log_decrement(record_property) -> 
     record_property("zeta_error", zeta_measured / zeta - 1)
     assert f_measured == pytest.approx(f_exact, rel=5e-3)
     assert zeta_measured == pytest.approx(zeta, rel=5e-3)
+
+
+@pytest.mark.parametrize("omega_h", [1.0, 10.0, 100.0])
+def test_single_mass_numerical_damping_per_step_is_the_chung_hulbert_spectral_radius(omega_h: float,
+                                                                                    record_property) -> None:
+    """Undamped mass on a bushing to the ground, released from x0 at rest, 12 steps of
+    omega h = 1, 10 and 100 at rho_inf = 0.5.
+
+    For a linear problem generalised-alpha is a linear one-step map of (x, v, a): the samples are
+    sums of its modes, each multiplied per step by an eigenvalue of the amplification matrix,
+    and the largest modulus (the spectral radius) is the amplitude ratio per step of the least
+    damped mode. Measured from x and h v by Prony's method (_step_factors); reference: the
+    spectral radius of the amplification matrix of Chung & Hulbert (1993)
+    (dynamics_helpers.chung_hulbert_amplification), 0.9893, 0.6825 and 0.5372 here, which tends
+    to rho_inf as omega h -> infinity (their design condition, checked at omega h = 1e6), and the
+    moduli of the other two eigenvalues. Without numerical damping (rho_inf = 1) the spectral
+    radius is 1 at every omega h. Tolerance 1e-6; the fit recovers them to 1e-9 at Newton rtol 1e-10.
+    """
+    rho_inf, x0 = 0.5, 0.01
+    omega = math.sqrt(K1 / M1)
+    h = omega_h / omega
+    sys = system([body("mass", M1, position=(0, 0, x0))],
+                 [marker("ground.seat", "ground"), marker("mass.seat", "mass")],
+                 [bushing("mount", "ground.seat", "mass.seat", (K1,) * 3 + (50.0,) * 3)],
+                 solver=settings(t_end=12 * h, step=h, output_rate=1.0 / h, rho_inf=rho_inf, rtol=1e-10))
+    res = run(sys)
+    assert res.integ.h == pytest.approx(h, rel=1e-12) and len(res.t) == 13
+    measured = np.sort(np.abs(_step_factors(res.pos[:, 0, 2], h * res.u[:, 2])))
+
+    exact = np.sort(np.abs(np.linalg.eigvals(chung_hulbert_amplification(omega_h, rho_inf))))
+    assert np.max(np.abs(np.linalg.eigvals(chung_hulbert_amplification(1e6, rho_inf)))) == pytest.approx(
+        rho_inf, abs=1e-3)
+    record_property("spectral_radius_error", measured[-1] - exact[-1])
+    assert measured[-1] == pytest.approx(exact[-1], abs=1e-6)
+    np.testing.assert_allclose(measured, exact, rtol=0, atol=1e-6)  # the other modes' factors too
 
 
 def test_single_mass_harmonic_steady_state_amplitude_and_phase(record_property) -> None:
