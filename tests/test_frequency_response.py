@@ -95,6 +95,19 @@ def test_blocked_force_at_a_grounded_interface(kit: Path) -> None:
     assert np.abs(result.blocked[:, :2, 0]).max() < 1e-9
 
 
+def test_velocity_output_on_a_log_frequency_grid(kit: Path) -> None:
+    # 20 points per decade from 1 to 100 Hz, both ends included: f_k = 10^(k / 20) Hz, k = 0 ... 40;
+    # the velocity of m2 is i w times its receptance (x = X e^{i w t})
+    path = kit / "scenarios" / "chain2.yaml"
+    path.write_text(path.read_text().replace("df: 1 Hz", "points_per_decade: 20").replace(
+        "  outputs:\n", "  outputs:\n    v2: {marker: m2.centre, quantity: velocity, direction: [0, 0, 1]}\n", 1))
+    result = frequency_response(_model(kit))
+    np.testing.assert_allclose(result.frequency_hz, 10.0 ** (np.arange(41) / 20), rtol=1e-12)
+    assert result.outputs[0] == "v2" and result.output_units[0] == "m/s"
+    expected = np.array([1j * w * receptance(w)[1] for w in 2 * np.pi * result.frequency_hz])
+    np.testing.assert_allclose(result.h[:, 0, :], expected, rtol=1e-6)
+
+
 def test_cli_frf_writes_the_group_and_bode_plots(kit: Path) -> None:
     cli = Cli(kit)
     result = cli("frf", "chain2", "--input", "f2", "--output", "x2", "--output", "spring1", "--fmax", "50 Hz",
@@ -282,11 +295,46 @@ def test_maxwell_masses_through_the_sparse_path() -> None:
     f = np.array([0.5, 10.0, 63.7, 300.0])
     h = response(ls, f, "direct")
     w = 2 * np.pi * f
+    maxwell = k * c * 1j * w / (k + c * 1j * w)
     for i, j in enumerate(probe):
-        expected = 1.0 / (-w * w * masses[j] + k * c * 1j * w / (k + c * 1j * w))
+        expected = 1.0 / (-w * w * masses[j] + maxwell)
         np.testing.assert_allclose(h[:, i, i], expected, rtol=1e-6)
         off = np.delete(h[:, i, :], i, axis=1)
         assert np.abs(off).max() < 1e-9 * np.abs(expected).min()
+    # the three inputs to the one output z17: fewer outputs than inputs, the transposed solution S^T Y = C^T
+    one = replace(ls, outputs=ls.outputs[1:2], **{name: getattr(ls, name)[1:2] for name in (
+        "output_position", "output_velocity", "output_acceleration", "output_state")})
+    h = response(one, f, "direct")[:, 0, :]
+    expected = 1.0 / (-w * w * masses[17] + maxwell)
+    np.testing.assert_allclose(h[:, 1], expected, rtol=1e-6)
+    assert np.abs(h[:, [0, 2]]).max() < 1e-9 * np.abs(expected).min()
+
+
+def test_spinning_disks_through_the_sparse_path_with_fewer_outputs_than_inputs() -> None:
+    # 75 disks (transverse and polar inertia Jt, Jp), each tilting about x and y on a torsional
+    # stiffness kt and spinning at Omega: n = 150 coordinates, the sparse solver path, and a
+    # non-symmetric S through the gyroscopic coupling. Two inputs (the moments M_x, M_y on disk j)
+    # and one output (its tilt theta_x): the transposed solution S^T Y = C^T. Closed form of the
+    # disk (Genta, Dynamics of Rotating Systems, 2005, sec. 4.4): [a, g; -g, a] theta = M with
+    # a = kt - Jt w^2, g = i w Jp Omega, so theta_x = (a M_x - g M_y) / (a^2 + g^2).
+    from modelkit.linear.linear_system import SPARSE_MIN_SIZE, LinearSystem
+
+    jt, jp, kt, spin, count, j = 0.5, 0.2, 2.0e4, 800.0, 75, 40
+    n = 2 * count
+    gyroscopic = np.kron(np.eye(count), [[0.0, jp * spin], [-jp * spin, 0.0]])
+    b, c = np.zeros((n, 2)), np.zeros((1, n))
+    b[2 * j, 0] = b[2 * j + 1, 1] = c[0, 2 * j] = 1.0
+    ls = LinearSystem(tuple(f"disk{i}.{r}" for i in range(count) for r in ("rx", "ry")), (), jt * np.eye(n),
+                      gyroscopic, kt * np.eye(n), np.zeros((n, 0)), np.zeros((0, n)), np.zeros((0, n)),
+                      np.zeros((0, 0)), inputs=("mx", "my"), input_matrix=b, outputs=("rx",), output_position=c,
+                      output_velocity=np.zeros((1, n)), output_acceleration=np.zeros((1, n)),
+                      output_state=np.zeros((1, 0)))
+    assert ls.n >= SPARSE_MIN_SIZE
+    w = np.array([50.0, 200.0, 600.0])  # rad/s, across the whirls at 96 and 416 rad/s
+    h = ls.frequency_response(w)[:, 0, :]
+    a, g = kt - jt * w * w, 1j * w * jp * spin
+    np.testing.assert_allclose(h[:, 0], a / (a * a + g * g), rtol=1e-9)
+    np.testing.assert_allclose(h[:, 1], -g / (a * a + g * g), rtol=1e-9)
 
 
 def test_blocked_markers_that_over_constrain_a_rigid_body_are_refused(kit: Path) -> None:

@@ -1,5 +1,6 @@
-"""LinearSystem.state_space() of a system built with the default (empty) input and output
-matrices, checked against the closed form of the damped two-mass oscillator."""
+"""LinearSystem.state_space() checked against closed forms: the damped two-mass oscillator (built
+with the default, empty input and output matrices), and a mass on a Maxwell element, whose element
+state enters the output rows C and D."""
 
 from __future__ import annotations
 
@@ -44,3 +45,33 @@ def test_state_space_with_an_input_and_an_acceleration_output() -> None:
     np.testing.assert_allclose(h[0], direct, rtol=1e-10)
     # the acceleration of m2 under a force on m2 jumps by 1 / m2 (D = C_a M^-1 B)
     np.testing.assert_allclose(d, [[1.0]])
+
+
+def test_state_space_of_a_maxwell_element_with_state_outputs() -> None:
+    # A mass m on a spring k in series with a damper c (series_damper, one element state) to the
+    # ground: the element's dynamic stiffness is S_e = k c i w / (k + c i w) (closed form of the
+    # Maxwell element, e.g. Tschoegl, The Phenomenological Theory of Linear Viscoelastic Behavior,
+    # 1989, ch. 3), so per force on the mass x = 1 / (S_e - w^2 m), its acceleration is -w^2 x and
+    # the element's force on the mass (its `to` marker) is -S_e x. The acceleration and force
+    # rows of C and D carry the element state (C_z - C_a M^-1 G).
+    from dynamics_helpers import body, marker, series_damper, system
+    from modelkit.linear.linearize import linearize
+    from modelkit.linear.operating_point import static_point
+    from modelkit.mbs.assembly import assemble
+    from modelkit.mbs.system import AnalysisInput, AnalysisOutput
+
+    k, c, mass = 2.0e4, 50.0, 1.0
+    s = system([body("m", mass, (0, 0, -1))], [marker("g", "ground"), marker("m.p", "m", (0, 0, -1))],
+               [series_damper("sd", "g", "m.p", k, c)])
+    assembly = assemble(s)
+    linear = linearize(assembly, static_point(assembly), [AnalysisInput("f", "m.p", "force", (0, 0, 1))],
+                       [AnalysisOutput("z", "displacement", (0, 0, 1), marker="m.p"),
+                        AnalysisOutput("a", "acceleration", (0, 0, 1), marker="m.p"),
+                        AnalysisOutput("F", "force", (0, 0, 1), element="sd")])
+    assert linear.states == ("sd.z1",)
+    a, b, c_out, d = linear.state_space()
+    for omega in (1.0, 30.0, k / c, 1.0e4):
+        element = k * c * 1j * omega / (k + c * 1j * omega)
+        x = 1.0 / (element - omega ** 2 * mass)
+        h = c_out @ np.linalg.solve(1j * omega * np.eye(a.shape[0]) - a, b) + d  # C (i w I - A)^-1 B + D
+        np.testing.assert_allclose(h[:, 0], [x, -omega ** 2 * x, -element * x], rtol=1e-6)

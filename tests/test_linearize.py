@@ -18,6 +18,7 @@ from linear_kit import C1, C2, K1, K2, KIT, M1, M2
 from modelkit.kit.folder import read_kit
 from modelkit.kit.resolve import resolve_scenario, scenario_entry
 from modelkit.linear.linearize import element_stiffness, linearize
+from modelkit.linear.modal_analysis import modal_analysis
 from modelkit.linear.operating_point import operating_point, static_point
 from modelkit.mbs.assembly import assemble
 from modelkit.mbs.system import Analysis, AnalysisInput, AnalysisOutput, Operating
@@ -53,28 +54,57 @@ def test_two_mass_chain_matrices(tmp_path: Path) -> None:
     assert np.abs(np.delete(share, z, axis=0)).max() < 1e-6 * K2
 
 
+def _rigid_rotor(m: float, jt: float, jp: float, k: float, l: float, spin: float, solver=None):
+    """A rigid rotor (mass m, transverse and polar inertia Jt, Jp) spinning at `spin` about its z
+    axis on two isotropic bearings of stiffness k at z = +-l (markers r1, r2)."""
+    return system([body("rotor", m, inertia=diag(jt, jt, jp), angular_velocity=(0, 0, spin))],
+                  [marker("g1", "ground", (0, 0, l)), marker("g2", "ground", (0, 0, -l)),
+                   marker("r1", "rotor", (0, 0, l)), marker("r2", "rotor", (0, 0, -l))],
+                  [bushing("b1", "g1", "r1", (k, k, k, 0, 0, 0)), bushing("b2", "g2", "r2", (k, k, k, 0, 0, 0))],
+                  solver=solver)
+
+
 def test_spinning_rotor_whirl_frequencies() -> None:
     # Rigid rotor (mass m, transverse and polar inertia Jt, Jp) on two isotropic bearings of
     # stiffness k at +-l, spinning at Omega: the cylindrical modes at sqrt(2 k / m) do not feel the
     # spin; the conical modes solve Jt w^2 -+ Jp Omega w - 2 k l^2 = 0 (Genta, Dynamics of Rotating
     # Systems, 2005, sec. 4.4; Lalanne & Ferraris, Rotordynamics Prediction in Engineering, ch. 2).
     m, jt, jp, k, l, spin = 10.0, 0.5, 0.2, 1.0e6, 0.3, 800.0
-    s = system([body("rotor", m, inertia=diag(jt, jt, jp), angular_velocity=(0, 0, spin))],
-               [marker("g1", "ground", (0, 0, l)), marker("g2", "ground", (0, 0, -l)),
-                marker("r1", "rotor", (0, 0, l)), marker("r2", "rotor", (0, 0, -l))],
-               [bushing("b1", "g1", "r1", (k, k, k, 0, 0, 0)), bushing("b2", "g2", "r2", (k, k, k, 0, 0, 0))])
-    a = assemble(s)
-    ls = linearize(a, static_point(a))
-    eigen = np.linalg.eigvals(ls.state_space()[0])
-    frequencies = np.sort(eigen.imag[eigen.imag > 1.0])  # rad/s, one of each conjugate pair
+    a = assemble(_rigid_rotor(m, jt, jp, k, l, spin))
+    analysis = modal_analysis(linearize(a, static_point(a)), 200.0)
+    omega = 2 * np.pi * analysis.modes.natural_frequencies_hz  # rad/s, ascending
     root = math.sqrt((jp * spin) ** 2 + 8 * k * l * l * jt)
     backward, forward = (root - jp * spin) / (2 * jt), (root + jp * spin) / (2 * jt)
     cylindrical, axial = math.sqrt(2 * k / m), math.sqrt(2 * k / m)
-    expected = np.sort([cylindrical, cylindrical, axial, backward, forward])
-    np.testing.assert_allclose(frequencies, expected, rtol=5e-3)
+    # the free spin (0), the cylindrical pair and the axial mode, then the conical pair (here both
+    # above sqrt(2 k / m))
+    np.testing.assert_allclose(omega, [0.0, cylindrical, cylindrical, axial, backward, forward], rtol=1e-9, atol=1e-9)
+    # the lower conical mode whirls against the spin, the higher one with it (forward)
+    np.testing.assert_array_equal(analysis.whirl[-2:], [-1, 1])
     # the spin splits the conical pair by Jp Omega / Jt (the wrong kinematics of body-axes
     # increments would put it at (2 Jt - Jp) Omega / Jt instead)
-    assert forward - backward == pytest.approx(jp * spin / jt, rel=5e-3)
+    assert omega[-1] - omega[-2] == pytest.approx(jp * spin / jt, rel=1e-9)
+
+
+def test_spinning_rotor_frequency_response_with_fewer_outputs_than_inputs() -> None:
+    # The rotor of the whirl test pushed along x and along y at r1 (z = l), the y displacement of
+    # r2 (z = -l) measured: two inputs, one output (the transposed solution S^T Y = C^T of
+    # LinearSystem.frequency_response) with a non-symmetric, gyroscopic S. Closed form (Genta,
+    # sec. 4.4, the 4-DOF rigid rotor): y = F_y / (2 k - m w^2); the tilts solve
+    # [a, b; -b, a] [theta_x, theta_y] = [M_x, M_y], a = 2 k l^2 - Jt w^2, b = i w Jp Omega, with
+    # the moments (M_x, M_y) = (-l F_y, l F_x) of the force at z = l; r2 moves by u_y = y + l theta_x:
+    #     u_y / F_x = -b l^2 / (a^2 + b^2)  (the gyroscopic cross response, zero without spin)
+    #     u_y / F_y = 1 / (2 k - m w^2) - a l^2 / (a^2 + b^2)
+    m, jt, jp, k, l, spin = 10.0, 0.5, 0.2, 1.0e6, 0.3, 800.0
+    a = assemble(_rigid_rotor(m, jt, jp, k, l, spin))
+    ls = linearize(a, static_point(a), [AnalysisInput("fx", "r1", "force", (1, 0, 0)),
+                                        AnalysisInput("fy", "r1", "force", (0, 1, 0))],
+                   [AnalysisOutput("uy", "displacement", (0, 1, 0), marker="r2")])
+    w = np.array([200.0, 600.0, 1200.0])  # rad/s: below, between and above the conical modes (461, 781)
+    h = ls.frequency_response(w)
+    tilt, gyro = 2 * k * l * l - jt * w * w, 1j * w * jp * spin
+    np.testing.assert_allclose(h[:, 0, 0], -gyro * l * l / (tilt ** 2 + gyro ** 2), rtol=1e-9)
+    np.testing.assert_allclose(h[:, 0, 1], 1 / (2 * k - m * w * w) - tilt * l * l / (tilt ** 2 + gyro ** 2), rtol=1e-9)
 
 
 def test_maxwell_element_dynamic_stiffness() -> None:
@@ -173,6 +203,8 @@ def test_steady_state_at_speed_of_a_driven_rotor() -> None:
     torsion = math.sqrt(1.0e4 / jp) * math.sqrt(1 - (40.0 / (2 * math.sqrt(1.0e4 * jp))) ** 2)
     expected = np.sort([math.sqrt(2 * k / m)] * 3 + conical + [torsion])
     np.testing.assert_allclose(frequencies, expected, rtol=5e-3)
+    # the conical pair (the two highest modes): the lower whirls against the spin, the higher with it
+    np.testing.assert_array_equal(modal_analysis(ls, 200.0).whirl[-2:], [-1, 1])
 
 
 def test_steady_state_at_a_train_speed_scales_the_initial_motion() -> None:
@@ -219,17 +251,16 @@ def test_steady_state_at_speed_scales_the_initial_spin() -> None:
     # motion to 800 rad/s, lets it run and linearises: the whirl frequencies of the closed form
     # at 800 rad/s (Genta, sec. 4.4).
     m, jt, jp, k, l, spin = 10.0, 0.5, 0.2, 1.0e6, 0.3, 800.0
-    s = system([body("rotor", m, inertia=diag(jt, jt, jp), angular_velocity=(0, 0, 400.0))],
-               [marker("g1", "ground", (0, 0, l)), marker("g2", "ground", (0, 0, -l)),
-                marker("r1", "rotor", (0, 0, l)), marker("r2", "rotor", (0, 0, -l))],
-               [bushing("b1", "g1", "r1", (k, k, k, 0, 0, 0)), bushing("b2", "g2", "r2", (k, k, k, 0, 0, 0))],
-               solver=settings(t_end=1.0, step=1e-4, output_rate=1000.0))
+    s = _rigid_rotor(m, jt, jp, k, l, 400.0, solver=settings(t_end=1.0, step=1e-4, output_rate=1000.0))
     s = replace(s, operating=(Operating("rotor_speed", "speed", marker="r1"),),
                 analysis=Analysis(at="speed", at_value=spin, at_unit="rad/s", settle=0.05))
     a, point = operating_point(s)
     assert point.u[5] == pytest.approx(spin, rel=1e-9)
-    eigen = np.linalg.eigvals(linearize(a, point).state_space()[0])
+    ls = linearize(a, point)
+    eigen = np.linalg.eigvals(ls.state_space()[0])
     frequencies = np.sort(eigen.imag[eigen.imag > 1.0])
     root = math.sqrt((jp * spin) ** 2 + 8 * k * l * l * jt)
     expected = np.sort([math.sqrt(2 * k / m)] * 3 + [(root - jp * spin) / (2 * jt), (root + jp * spin) / (2 * jt)])
     np.testing.assert_allclose(frequencies, expected, rtol=5e-3)
+    # the conical pair (the two highest modes): the lower whirls against the spin, the higher with it
+    np.testing.assert_array_equal(modal_analysis(ls, 200.0).whirl[-2:], [-1, 1])
