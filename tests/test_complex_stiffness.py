@@ -2,7 +2,8 @@
 
 - eq. 1: k* = k' (1 + i eta) from the tables, interpolated linearly (hand values);
 - eq. 2: the connecting spring k12 and the grounded springs k11 - k12, k22 - k12 add up to the
-  two-port matrix; reciprocity and k11 = k22 = k12 for a massless element;
+  two-port matrix; an asymmetric chain against its four-pole parameters (Molloy 1957), reciprocity
+  (the chain built from the other port), springs in series and k11 = k22 = k12 for a massless element;
 - a two-port from a mass-spring chain against closed forms: one internal mass (condensation by
   hand: d = k0 + k1 - w^2 m, k11 = k0 - k0^2 / d, k22 = k1 - k1^2 / d, k12 = k0 k1 / d) and, for
   many masses, the wave-bearing rod, the solution of the wave equation EA u'' + rho A w^2 u = 0
@@ -12,7 +13,9 @@
 - an elastomer bushing's tables replace its Maxwell branches (element states) exactly;
 - the mapping into the coordinates of a LinearSystem against the time-domain bushing kernel
   linearised by central differences (tests/linear_helpers.py) with the tabulated values put in
-  as its stiffness and damping, for rotated markers off the centres of mass of two free bodies.
+  as its stiffness and damping, for rotated markers off the centres of mass of two free bodies, and
+  in the mid frame of markers turned against each other;
+- the motion of a marker off an FE node of an elastic body against the kernel's node kinematics.
 """
 
 from __future__ import annotations
@@ -46,11 +49,29 @@ def test_two_port_springs_eq_2_and_reciprocity() -> None:
     connecting, grounded_1, grounded_2 = k.springs()
     total = (connecting[0] * np.array([[1, -1], [-1, 1]]) + np.diag([grounded_1[0], 0]) + np.diag([0, grounded_2[0]]))
     np.testing.assert_allclose(total, k.matrix(), rtol=1e-14)
-    # an asymmetric chain is reciprocal; a single spring is a massless two-port, k11 = k22 = k12
-    chain = chain_two_port(np.array([4e6, 1e6 * (1 + 0.1j), 7e6]), np.array([2.0, 5.0]), 2 * math.pi * 150)
-    full = -chain.matrix()[0, 1], -chain.matrix()[1, 0]
-    assert full[0] == full[1]
-    assert chain.point_1 != pytest.approx(chain.point_2, rel=1e-3)
+    # an asymmetric two-mass chain against its four-pole parameters (Molloy, J. Acoust. Soc. Am. 29
+    # (1957) 842; Snowdon (1968), ch. 4): (x, P) on the right = T (x, P) on the left with the spring
+    # [[1, 1/k], [0, 1]] and the mass [[1, 0], [-w^2 m, 1]] (P the tension); F1 = -P_0, F2 = P_N give
+    # k11 = A / B, k22 = D / B, k12 = 1 / B
+    springs, masses, w = np.array([4e6, 1e6 * (1 + 0.1j), 7e6]), np.array([2.0, 5.0]), 2 * math.pi * 150
+    four_pole = np.array([[1, 1 / springs[0]], [0, 1]])
+    for m, kj in zip(masses, springs[1:]):
+        four_pole = np.array([[1, 1 / kj], [0, 1]]) @ np.array([[1, 0], [-w ** 2 * m, 1]]) @ four_pole
+    (a, b), (_, d) = four_pole
+    chain = chain_two_port(springs, masses, w)
+    assert chain.point_1 == pytest.approx(a / b, rel=1e-12)
+    assert chain.point_2 == pytest.approx(d / b, rel=1e-12)
+    assert chain.transfer == pytest.approx(1 / b, rel=1e-12)
+    assert abs(chain.point_1 - chain.point_2) > 0.1 * abs(chain.point_1)
+    # reciprocity: the chain built from port 2 has the point stiffnesses swapped and the same transfer
+    turned = chain_two_port(springs[::-1], masses[::-1], w)
+    assert (turned.point_1, turned.point_2) == pytest.approx((chain.point_2, chain.point_1), rel=1e-12)
+    assert turned.transfer == pytest.approx(chain.transfer, rel=1e-12)
+    # a massless inner node: two springs in series, k0 k1 / (k0 + k1) at every port and across
+    series = chain_two_port(np.array([4e6, 1e6 * (1 + 0.1j)]), np.array([0.0]), w)
+    in_series = 4e6 * 1e6 * (1 + 0.1j) / (4e6 + 1e6 * (1 + 0.1j))
+    assert (series.point_1, series.point_2, series.transfer) == pytest.approx((in_series,) * 3, rel=1e-12)
+    # a single spring is a massless two-port, k11 = k22 = k12
     spring = chain_two_port(np.array([3e6 + 3e5j]), np.array([]), 100.0)
     assert spring.point_1 == spring.point_2 == spring.transfer == 3e6 + 3e5j
 
@@ -81,15 +102,22 @@ def test_lumped_chain_tends_to_the_wave_bearing_rod(kappa_l: float) -> None:
     assert abs(chain.transfer - rod_transfer) / abs(rod_transfer) < 1e-3
 
 
-def _bushing_system(k, c):
-    r = rot_x(0.4)
+def _bushing_system(k, c, axes_from=rot_x(0.4), axes_to=rot_x(0.4), frame="from"):
+    rubber = bushing("rubber", "a.m", "b.m", k, c)
     return system(
         [body("a", 10.0, position=(0.0, 0.0, 0.0), inertia=diag(0.5, 0.7, 0.9)),
          body("b", 6.0, position=(0.3, 0.1, 0.5), inertia=diag(0.3, 0.2, 0.4))],
-        [marker("a.m", "a", (0.1, 0.2, 0.25), r), marker("b.m", "b", (-0.2, 0.1, -0.25), r),
+        [marker("a.m", "a", (0.1, 0.2, 0.25), axes_from), marker("b.m", "b", (-0.2, 0.1, -0.25), axes_to),
          marker("g", "ground", (0.0, -0.3, 0.0))],
-        [bushing("rubber", "a.m", "b.m", k, c),
+        [dataclasses.replace(rubber, properties={**rubber.properties, "frame": frame}),
          bushing("hold", "g", "a.m", (1e5,) * 3 + (1e3,) * 3)])
+
+
+def _turn(axis, angle: float) -> np.ndarray:
+    """Rodrigues' formula: the rotation by `angle` about the unit `axis`, I + sin a [n]x + (1 - cos a) [n]x^2."""
+    n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    cross = np.array([[0.0, -n[2], n[1]], [n[2], 0.0, -n[0]], [-n[1], n[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * cross + (1 - math.cos(angle)) * cross @ cross
 
 
 def test_spectrum_change_in_linear_coordinates_matches_the_kernel() -> None:
@@ -118,6 +146,35 @@ def test_spectrum_change_in_linear_coordinates_matches_the_kernel() -> None:
     assert np.max(np.abs(mapped - expected)) < 1e-6 * scale
     # and the change is not trivially zero
     assert np.max(np.abs(change.dynamic_stiffness_change(w))) > 0.1 * scale
+
+
+def test_spectrum_change_of_turned_markers_in_the_mid_frame() -> None:
+    # frame: mid is the rotation halfway between the marker frames, A_1 exp(log(A_1^T A_2) / 2)
+    # (modelkit/mbs/elements/bushing.py; Exudyn's ObjectConnectorRigidBodySpringDamper): the `to`
+    # marker turned by 0.9 rad about n against the `from` marker puts the element axes at A_1 R(n, 0.45).
+    # The change is then the kernel's with both markers on those axes (no relative rotation): the
+    # table values as stiffness and damping minus the reference values
+    k_ref, d_ref = (1e6, 2e6, 3e6, 4e3, 5e3, 6e3), (100.0, 200.0, 300.0, 1.0, 2.0, 3.0)
+    w = 2 * math.pi * 80.0
+    storage = ((10.0, 2e6, 3e6, 1e6, 8e3, 4e3, 9e3), (150.0, 2e6, 3e6, 1e6, 8e3, 4e3, 9e3))
+    loss = ((10.0, 0.1, 0.2, 0.3, 0.1, 0.2, 0.3),)
+    axes_from, n = np.array(rot_x(0.4)), (0.3, -0.5, 0.8)
+    sys = _bushing_system(k_ref, d_ref, axes_from, axes_from @ _turn(n, 0.9), "mid")
+    rubber = sys.elements[0]
+    props = {**rubber.properties, "stiffness_spectrum": storage, "loss_factor_spectrum": loss}
+    sys = system(sys.bodies, sys.markers, (dataclasses.replace(rubber, properties=props), sys.elements[1]))
+    a = assemble(sys)
+    coordinates = tuple(f"{p}.{d}" for p in a.body_paths for d in ("x", "y", "z", "rx", "ry", "rz"))
+    (change,) = spectrum_elements(a, coordinates)
+    mid = axes_from @ _turn(n, 0.45)
+    np.testing.assert_allclose(change.frame, mid, atol=1e-12)
+    k_table = np.array(storage[0][1:])
+    k1, c1, _ = stiffness_damping_mass(assemble(_bushing_system(k_ref, d_ref, mid, mid)))
+    d_table = np.array(loss[0][1:]) * k_table / w
+    k2, c2, _ = stiffness_damping_mass(assemble(_bushing_system(k_table, d_table, mid, mid)))
+    expected = k2 + 1j * w * c2 - (k1 + 1j * w * c1)
+    scale = np.max(np.abs(expected))
+    assert np.max(np.abs(change.dynamic_stiffness_change(w) - expected)) < 1e-6 * scale
 
 
 BUSHING = "components/spring/bushing/implementation.yaml"
@@ -161,28 +218,39 @@ def test_non_increasing_spectrum_names_file_and_line(tmp_path) -> None:
 
 
 def test_node_marker_motion_matches_the_linearised_marker_output() -> None:
-    # an FE node of the elastic bogie frame (Craig-Bampton body, components/_data/bogie_frame.h5):
-    # the analytic node motion against central differences of the marker position through the
-    # force kernel's kinematics (modelkit/linear/linearize.py, marker displacement outputs)
+    # an FE node of the elastic bogie frame (Craig-Bampton body, components/_data/bogie_frame.h5)
+    # with a marker d off the node (a damper eye on an arm): the analytic motion R (Phi_t - [d]x Phi_r)
+    # against central differences of the marker position through the force kernel's kinematics
+    # (modelkit/mbs/flexible.py node_states; modelkit/linear/linearize.py, marker displacement
+    # outputs), at the undeformed drawing position; the same point as `offset` from the node's marker
     from pathlib import Path
 
     from modelkit.kit.index import open_kit
     from modelkit.kit.resolve import resolve_scenario, scenario_entry
     from modelkit.linear.complex_stiffness import marker_motion
     from modelkit.linear.linearize import linearize
-    from modelkit.linear.operating_point import static_point
+    from modelkit.linear.operating_point import OperatingPoint
     from modelkit.mbs.system import AnalysisOutput
 
     kit = open_kit(Path(__file__).resolve().parents[1])[0]
     system = resolve_scenario(kit, scenario_entry(kit, "frame_shaker"), ["bogie_frame=elastic"])
-    a = assemble(system)
-    point = static_point(a)
-    marker = "bogie_frame.yaw_damper_left"
-    outputs = [AnalysisOutput(f"d{i}", "displacement", tuple(np.eye(3)[i]), "global", marker) for i in range(3)]
+    node_marker, arm = "bogie_frame.yaw_damper_left", np.array([0.12, -0.08, 0.15])
+    on_node = next(m for m in system.markers if m.path == node_marker)
+    eye = dataclasses.replace(on_node, path="bogie_frame.damper_eye", position=tuple(np.add(on_node.position, arm)))
+    a = assemble(dataclasses.replace(system, markers=system.markers + (eye,)))
+    point = OperatingPoint(0.0, a.pos0.copy(), a.quat0.copy(), a.q0, a.u0.copy(), a.z0.copy())
+    outputs = [AnalysisOutput(f"{m}.{i}", "displacement", tuple(np.eye(3)[i]), "global", m)
+               for m in (node_marker, eye.path) for i in range(3)]
     linear = linearize(a, point, (), outputs)
-    assert sum(c.split(".")[-1].startswith("q") for c in linear.coordinates) > 10  # modal coordinates
-    mine = marker_motion(a, marker, linear.coordinates, point.quat)[0][:3]
-    np.testing.assert_allclose(mine, linear.output_position, atol=1e-4 * np.max(np.abs(linear.output_position)))
+    modal = [c.split(".")[-1].startswith("q") for c in linear.coordinates]
+    assert sum(modal) > 10  # modal coordinates
+    on_node_fd, eye_fd = linear.output_position[:3], linear.output_position[3:]
+    # the arm matters: the node's rotation shapes move the eye by as much as the node itself
+    assert np.max(np.abs((eye_fd - on_node_fd)[:, modal])) > 0.3 * np.max(np.abs(eye_fd[:, modal]))
+    frame_axes = np.array(next(b for b in system.bodies if b.path == on_node.body).rotation)
+    for mine in (marker_motion(a, eye.path, linear.coordinates, point.quat)[0][:3],
+                 marker_motion(a, node_marker, linear.coordinates, point.quat, offset=frame_axes @ arm)[0][:3]):
+        np.testing.assert_allclose(mine, eye_fd, atol=1e-6 * np.max(np.abs(eye_fd)))
 
 
 def test_elastomer_bushing_table_replaces_its_maxwell_branches() -> None:
