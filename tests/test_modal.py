@@ -110,15 +110,16 @@ def test_rayleigh_coefficients_against_closed_form_and_modal_damping():
 @pytest.mark.parametrize("mass_ratio", [0.02, 0.05])
 def test_den_hartog_absorber_gives_equal_peaks(mass_ratio):
     # Den Hartog, Mechanical Vibrations (1956), sec. 3.3: absorber m = mu M on a SDOF (M, K),
-    # optimum tuning f_a / f_n = 1 / (1 + mu), optimum damping zeta = sqrt(3 mu / (8 (1 + mu)^3));
-    # then the two resonance peaks of the main mass are equal and near the fixed-point height
+    # optimum tuning f_a / f_n = 1 / (1 + mu), optimum damping c / c_c = sqrt(3 mu / (8 (1 + mu)^3))
+    # with c_c = 2 m Omega_n, Omega_n the main system's natural frequency (his eq. 3.23); then the
+    # two resonance peaks of the main mass are equal and near the fixed-point height
     # |x K / F| = sqrt(1 + 2 / mu)
     big_mass, big_k = 40.0, 4.0e5
     m = mass_ratio * big_mass
     w_n = np.sqrt(big_k / big_mass)
     w_a = w_n / (1 + mass_ratio)
     k = m * w_a ** 2
-    c = 2 * np.sqrt(3 * mass_ratio / (8 * (1 + mass_ratio) ** 3)) * m * w_a
+    c = 2 * np.sqrt(3 * mass_ratio / (8 * (1 + mass_ratio) ** 3)) * m * w_n
     mass = np.diag([big_mass, m])
     stiffness = np.array([[big_k + k, -k], [-k, k]])
     damping = np.array([[c, -c], [-c, c]])
