@@ -109,7 +109,7 @@ def test_natural_frequencies_at_rest_agree_with_ross(rotor) -> None:
     shaft, body = rotor
     modes = flexible_whirl(shaft, body, 0.0)
     frequencies = [m.frequency for m in modes[:4]]
-    np.testing.assert_allclose(frequencies, ROSS_AT_REST, rtol=1e-2)
+    np.testing.assert_allclose(frequencies, ROSS_AT_REST, rtol=1e-5)
     # each pair is repeated by symmetry (whirl directions mean nothing at rest)
     assert frequencies[1] - frequencies[0] < 1e-6 * frequencies[0]
     assert frequencies[3] - frequencies[2] < 1e-6 * frequencies[2]
