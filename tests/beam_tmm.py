@@ -1,9 +1,14 @@
 """Hand-written transfer-matrix method (TMM) for free-free stepped shafts with rigid disks, as an
 independent check of the FE beam builder (modelkit.flex.beam) and the bundled beam bodies.
 
-Bending: a Rayleigh beam (Euler-Bernoulli stiffness plus the sections' rotary inertia), state
-(w, theta, M, Q) with w' = theta, theta' = M / EI, M' = Q - rho I w^2 theta, Q' = mu w^2 w; a disk
-of mass m and diametral inertia J adds m w^2 w to Q and -J w^2 theta to M; free ends: M = Q = 0.
+Bending: a Timoshenko beam (Timoshenko 1921; e.g. Han, Benaroya & Wei, "Dynamics of transversely
+vibrating beams using four engineering theories", J. Sound Vib. 225 (1999) 935-988), state
+(w, theta, M, Q) with w' = theta - Q / (k G A), theta' = M / EI, M' = Q - rho I w^2 theta,
+Q' = mu w^2 w (Q = -k G A (w' - theta) in this sign convention; k G A = inf gives the Rayleigh
+beam: Euler-Bernoulli stiffness plus the sections' rotary inertia); a disk of mass m and diametral
+inertia J adds m w^2 w to Q and -J w^2 theta to M; free ends: M = Q = 0. (The same field matrix with
+w = M = 0 at both ends gives 1030.04 Hz for a simply supported 410 x 90 mm steel shaft with
+Cowper's k, the root of Timoshenko's closed-form frequency equation for sin(pi x / L).)
 Torsion: state (phi, T) with phi' = T / (G J), T' = -rho Ip w^2 phi; a disk of polar inertia J adds
 -J w^2 phi to T; free ends: T = 0. Field matrices are matrix exponentials of the uniform pieces
 (exact), so only the root search approximates. See e.g. Pestel & Leckie, Matrix Methods in
@@ -16,7 +21,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.linalg as sl
@@ -26,7 +31,7 @@ from scipy.optimize import brentq
 @dataclass(frozen=True)
 class Piece:
     """A uniform piece: length (m), EI (N m^2), GJ (N m^2), mu (kg/m), rotary inertia per length
-    about a diameter and about the axis (kg m)."""
+    about a diameter and about the axis (kg m), shear stiffness k G A (N; inf: no shear deformation)."""
 
     length: float
     ei: float
@@ -34,6 +39,7 @@ class Piece:
     mu: float
     rho_i: float
     rho_ip: float
+    kga: float = math.inf
 
 
 @dataclass(frozen=True)
@@ -57,11 +63,11 @@ def _split(pieces: Sequence[Piece], x0: float, disks: Sequence[Disk]) -> list[tu
         while todo and todo[0].x <= end + 1e-12:
             d = todo.pop(0)
             if d.x - start > 1e-12:
-                items.append(("piece", Piece(d.x - start, p.ei, p.gj, p.mu, p.rho_i, p.rho_ip)))
+                items.append(("piece", replace(p, length=d.x - start)))
             items.append(("disk", d))
             start = d.x
         if end - start > 1e-12:
-            items.append(("piece", Piece(end - start, p.ei, p.gj, p.mu, p.rho_i, p.rho_ip)))
+            items.append(("piece", replace(p, length=end - start)))
         x = end
     return items
 
@@ -71,7 +77,8 @@ def _bending_det(omega: float, items) -> float:
     w2 = omega * omega
     for kind, it in items:
         if kind == "piece":
-            a = np.array([[0, 1, 0, 0], [0, 0, 1 / it.ei, 0], [0, -it.rho_i * w2, 0, 1], [it.mu * w2, 0, 0, 0]])
+            a = np.array([[0, 1, 0, -1 / it.kga], [0, 0, 1 / it.ei, 0], [0, -it.rho_i * w2, 0, 1],
+                          [it.mu * w2, 0, 0, 0]])
             z = sl.expm(a * it.length) @ z
         else:
             p = np.eye(4)
@@ -106,7 +113,7 @@ def _roots(f, f_max_hz: float, step_hz: float) -> list[float]:
 
 def bending_frequencies(pieces: Sequence[Piece], x0: float, disks: Sequence[Disk], f_max_hz: float,
                         step_hz: float = 0.5) -> list[float]:
-    """Free-free bending natural frequencies (Hz) of the Rayleigh beam below f_max_hz."""
+    """Free-free bending natural frequencies (Hz) below f_max_hz."""
     items = _split(pieces, x0, disks)
     return _roots(lambda w: _bending_det(w, items), f_max_hz, step_hz)
 

@@ -2,13 +2,15 @@
 
 Numbers from outside the code: the free-free bending and torsion frequencies of the same stepped
 axle with the same rigid disks from a hand-written transfer-matrix method (tests/beam_tmm.py:
-exact field matrices of the uniform pieces, Rayleigh beam). The FE model rebuilt with
-Euler-Bernoulli sections (no shear deformation) must meet the TMM within 0.5 %; the bundled
-Timoshenko body lies a little below it (shear flexibility of the 180-200 mm axle between wheels
-1.5 m apart: a few per cent). Published free-free wheelset first-bending frequencies are of the
-same order (Liu, Liu & Wu, Shock and Vibration 2021, 9973421, transfer matrix and FE of a
-multi-diameter wheelset axle). Statics: in the ride with both motors holding zero speed the wheel
-loads of the motor bogie with the elastic wheelsets equal those with the rigid ones within 1 %.
+exact field matrices of the uniform pieces). The FE model rebuilt with Euler-Bernoulli sections
+(no shear deformation) must meet the TMM's Rayleigh beam within 0.5 %, the bundled Timoshenko body
+its Timoshenko beam (Cowper's shear coefficient) within 0.5 % in the first two bending pairs:
+shear deformation lowers the first bending (dominated by the 500 kg wheels on the 180-200 mm axle)
+by only 0.09 % (92.62 against 92.71 Hz), the second by 1.5 % (191.5 against 194.4 Hz). Published
+free-free wheelset first-bending frequencies are of the same order (Liu, Liu & Wu, Shock and
+Vibration 2021, 9973421, transfer matrix and FE of a multi-diameter wheelset axle). Statics: in the
+ride with both motors holding zero speed the wheel loads of the motor bogie with the elastic
+wheelsets equal those with the rigid ones within 1 %.
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ FILE = KIT / "components" / "_data" / "wheelset.h5"
 
 
 def _shaft_spec(euler_bernoulli: bool) -> tuple[ShaftSpec, list[Piece], list[Disk]]:
-    """The spec's axle as a ShaftSpec (optionally without shear deformation) and as TMM pieces."""
+    """The spec's axle as a ShaftSpec and as TMM pieces, both optionally without shear deformation."""
     spec = load_flex_spec(SPEC)
     beam = spec.doc.source.beam
     loc = ("source", "beam")
@@ -39,6 +41,9 @@ def _shaft_spec(euler_bernoulli: bool) -> tuple[ShaftSpec, list[Piece], list[Dis
     rho = spec.quantity(beam.material.rho, "kg/m^3", *loc, "material", "rho")
     nu = float(beam.material.nu)
     g = e / (2 * (1 + nu))
+    # shear coefficient of a solid circle: k = 6 (1 + nu) / (7 + 6 nu) (Cowper, "The shear coefficient
+    # in Timoshenko's beam theory", J. Appl. Mech. 33 (1966) 335-340)
+    k = np.inf if euler_bernoulli else 6 * (1 + nu) / (7 + 6 * nu)
     segments, pieces = [], []
     for s in beam.segments:
         length = spec.quantity(s.length, "m")
@@ -48,7 +53,8 @@ def _shaft_spec(euler_bernoulli: bool) -> tuple[ShaftSpec, list[Piece], list[Dis
             sec = Section(sec.area, sec.iy, sec.iz, sec.torsion, np.inf, np.inf)
         segments.append(Segment(length, d, 0.0, s.elements, section=sec))
         i = np.pi * d**4 / 64
-        pieces.append(Piece(length, e * i, g * 2 * i, rho * np.pi * d**2 / 4, rho * i, rho * 2 * i))
+        area = np.pi * d**2 / 4
+        pieces.append(Piece(length, e * i, g * 2 * i, rho * area, rho * i, rho * 2 * i, k * g * area))
     disks = [Disk(spec.quantity(p.x, "m"), spec.quantity(p.mass, "kg"), spec.quantity(p.iy, "kg*m^2"),
                   spec.quantity(p.ix, "kg*m^2")) for p in beam.point_masses]
     from modelkit.flex.beam import Material, PointMass
@@ -73,15 +79,18 @@ def test_axle_frequencies_against_the_transfer_matrix_method() -> None:
     for f in bending[:2] + torsion[:2]:
         nearest = f_eb[np.argmin(np.abs(f_eb - f))]
         assert nearest == pytest.approx(f, rel=5e-3), (f, nearest)
-    # the bundled (Timoshenko) body: first bending a little below the shear-rigid value, and the
-    # first torsion (not affected by shear) the same
+    # the bundled (Timoshenko) body: bending as the TMM's Timoshenko beam, the first torsion (not
+    # affected by shear) as before
+    _, timoshenko_pieces, _ = _shaft_spec(euler_bernoulli=False)
+    timoshenko = bending_frequencies(timoshenko_pieces, x0, disks, 600.0)
     body = read_flexible_body(FILE)
     f_body = np.asarray(body.frequencies)
     torsion_body = f_body[np.argmin(np.abs(f_body - torsion[0]))]
     assert torsion_body == pytest.approx(torsion[0], rel=5e-3)
-    pairs = [f for f in f_body if np.sum(np.abs(f_body - f) < 1e-6 * f) == 2]  # bending comes in pairs (y, z)
-    first_bending = min(pairs)
-    assert 0.9 * bending[0] < first_bending < bending[0]
+    pairs = sorted(f for f in f_body if np.sum(np.abs(f_body - f) < 1e-6 * f) == 2)  # bending in y and z
+    first_bending, second_bending = pairs[0], pairs[2]
+    assert first_bending == pytest.approx(timoshenko[0], rel=5e-3)
+    assert second_bending == pytest.approx(timoshenko[1], rel=5e-3)
     # and the full FE model it came from
     fe = build_fe_model(load_flex_spec(SPEC)).fe
     f_fe = _fe_frequencies(fe)

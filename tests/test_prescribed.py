@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pytest
 
 from modelkit.mbs.assembly import assemble
 from modelkit.mbs.system import Body, Element, Excitation, Marker, Sensor, SolverSettings, System
@@ -17,6 +16,7 @@ J = ((0.02, 0.0, 0.0), (0.0, 0.02, 0.0), (0.0, 0.0, 0.04))
 RADIUS = 0.2  # m, sensor radius on the driven disc
 SPEED = 2 * math.pi * 50  # rad/s (3000 rpm)
 RAMP = 0.1  # s
+K_TWIST, C_TWIST = 2000.0, 2.0  # N m/rad, N m s/rad: the coupling's torsional stiffness and damping
 
 
 def _system(second_disc: bool) -> System:
@@ -26,9 +26,10 @@ def _system(second_disc: bool) -> System:
     if second_disc:
         bodies.append(Body("disc", 5.0, J, (0, 0, 0), (0, 0, 0), I3))
         markers.append(Marker("disc.axis", "disc", (0, 0, 0), I3))
-        # a torsionally soft but otherwise stiff coupling: k_t = 2000 N m/rad, lightly damped
+        # a torsionally soft but otherwise stiff coupling
         elements.append(Element("coupling", "bushing", "drive.axis", "disc.axis",
-                                {"stiffness": (1e8, 1e8, 1e8, 1e6, 1e6, 2000.0), "damping": (1e3, 1e3, 1e3, 10.0, 10.0, 2.0),
+                                {"stiffness": (1e8, 1e8, 1e8, 1e6, 1e6, K_TWIST),
+                                 "damping": (1e3, 1e3, 1e3, 10.0, 10.0, C_TWIST),
                                  "preload": (0.0,) * 6, "dynamic_factor": 1.0, "frame": "from"}))
     excitation = Excitation("motor", "prescribed_rotation", "drive.axis", None,
                             {"axis": (0.0, 0.0, 1.0), "speed": SPEED, "ramp_time": RAMP})
@@ -66,13 +67,27 @@ def test_free_disc_is_dragged_through_a_coupling() -> None:
     system = _system(second_disc=True)
     assert system.dof.total == 6
     assembly = assemble(system)
-    integ = integrator(assembly, system.solver)
-    chunks = list(integ.chunks(system.solver.t_end))
-    omega = np.concatenate([c.u[:, 5] for c in chunks])
+    chunks = list(integrator(assembly, system.solver).chunks(system.solver.t_end))
     t = np.concatenate([c.time for c in chunks])
-    # Torsional oscillator J theta'' + d theta' + k theta = -J alpha_drive: after the ramp ends the
-    # disc oscillates about the drive speed at f = sqrt(k/J)/(2 pi) = 35.6 Hz with the twist it had;
-    # its mean speed over whole periods equals the drive speed.
-    period = 2 * math.pi / math.sqrt(2000.0 / 0.04)
-    late = (t > 0.3 - 5 * period)
-    assert np.mean(omega[late]) == pytest.approx(SPEED, rel=2e-3)
+    quat = np.concatenate([c.quat[:, 0] for c in chunks])  # the disc, (w, x, y, z)
+    drive = np.where(t < RAMP, SPEED * t**2 / (2 * RAMP), SPEED * RAMP / 2 + SPEED * (t - RAMP))
+    twist = np.angle(np.exp(1j * (2 * np.arctan2(quat[:, 3], quat[:, 0]) - drive)))  # disc minus drive
+    # Torsional oscillator J theta'' + c theta' + k theta = -J alpha(t), alpha = SPEED / RAMP during the
+    # ramp and 0 after it, at rest at t = 0: theta = -(J alpha / k) (s(t) - s(t - RAMP)) with the unit
+    # step response s(t) = 1 - exp(-zeta w_n t) (cos w_d t + zeta w_n / w_d sin w_d t), w_n = sqrt(k / J),
+    # zeta = c / (2 sqrt(k J)), w_d = w_n sqrt(1 - zeta^2) (step response of the damped oscillator,
+    # e.g. Thomson, Theory of Vibration with Applications): a quasi-steady twist J alpha / k = 0.0628 rad
+    # during the ramp, then a ring-down at f_d = 35.37 Hz (f_n = 35.59 Hz) with zeta = 0.112.
+    j = J[2][2]
+    w_n = math.sqrt(K_TWIST / j)
+    zeta = C_TWIST / (2 * math.sqrt(K_TWIST * j))
+    w_d = w_n * math.sqrt(1 - zeta**2)
+
+    def step(time: np.ndarray) -> np.ndarray:
+        time = np.maximum(time, 0.0)
+        return 1 - np.exp(-zeta * w_n * time) * (np.cos(w_d * time) + zeta * w_n / w_d * np.sin(w_d * time))
+
+    quasi_steady = j * SPEED / RAMP / K_TWIST
+    expected = -quasi_steady * (step(t) - step(t - RAMP))
+    # 0.1 % off in f_n or 1 % off in zeta moves the twist by about 5e-3 J alpha / k (measured: 2e-4)
+    np.testing.assert_allclose(twist, expected, rtol=0, atol=1e-3 * quasi_steady)

@@ -9,9 +9,9 @@ Numbers from outside the code:
 - free-free torsion of a uniform shaft: f_n = n / (2 L) sqrt(G / rho), whatever the section (the
   linear torsion elements with consistent mass are stiff by about (pi h / L)^2 / 12 = 0.3 % for
   16 elements, so within 0.5 %);
-- the bundled pinion shaft with its two gears: a hand-written transfer-matrix Rayleigh beam
-  (tests/beam_tmm.py) bounds the Timoshenko frequency from above (shear flexibility only lowers it);
-  the torsion TMM (no shear) must agree within 0.5 %;
+- the bundled pinion shaft with its two gears: a hand-written transfer-matrix Timoshenko beam
+  (tests/beam_tmm.py, Cowper's shear coefficient) and the torsion TMM must agree within 0.5 %
+  (shear deformation lowers the first bending by 1.4 % against the shear-rigid Rayleigh beam);
 - mass, centre of mass and inertia: the rigid shaft implementation's closed-form expressions.
 """
 
@@ -103,12 +103,15 @@ def test_pinion_shaft_against_the_transfer_matrix_method() -> None:
     # 310 mm (12.1 kg, 0.054 / 0.037 kg m^2)
     d = 0.09
     i = math.pi / 64 * d**4
-    piece = Piece(0.41, E * i, G * 2 * i, RHO * math.pi / 4 * d**2, RHO * i, RHO * 2 * i)
+    area = math.pi / 4 * d**2
+    # shear coefficient of a solid circle: k = 6 (1 + nu) / (7 + 6 nu) (Cowper, "The shear coefficient
+    # in Timoshenko's beam theory", J. Appl. Mech. 33 (1966) 335-340)
+    kga = 6 * (1 + NU) / (7 + 6 * NU) * G * area
+    piece = Piece(0.41, E * i, G * 2 * i, RHO * area, RHO * i, RHO * 2 * i, kga)
     disks = [Disk(0.11, 26.6, 0.140, 0.258), Disk(0.31, 12.1, 0.037, 0.054)]
-    f_rayleigh = bending_frequencies([piece], 0.0, disks, 5000.0, step_hz=2.0)[0]
+    f_timoshenko = bending_frequencies([piece], 0.0, disks, 5000.0, step_hz=2.0)[0]
     f_torsion = torsion_frequencies([piece], 0.0, disks, 5000.0, step_hz=2.0)[0]
-    f_bending = _pairs(body.frequencies)[0]
-    assert 0.8 * f_rayleigh < f_bending < f_rayleigh
+    assert _pairs(body.frequencies)[0] == pytest.approx(f_timoshenko, rel=5e-3)
     singles = np.array(_singles(body.frequencies))
     assert singles[np.argmin(np.abs(singles - f_torsion))] == pytest.approx(f_torsion, rel=5e-3)
 
