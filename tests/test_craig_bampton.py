@@ -5,7 +5,8 @@ FE model: the solid Hex27 cantilever of /work/shared/data/cantilever_hex27/ (1 m
 references are computed here independently of modelkit.flex: scipy eigsh / splu on the full FE
 matrices, the RBE3 relation as the weighted least-squares pseudo-inverse of the patch's
 rigid-body matrix, RBE3 supports by exact elimination of six DOF (pivoted QR), RBE2 patches by
-an explicit rigid transformation of the full FE matrices, and the published Exudyn 1.13.6
+an explicit rigid transformation of the full FE matrices, Craig-Bampton subspaces built by
+elimination (Rayleigh-Ritz on the full matrices), and the published Exudyn 1.13.6
 frequencies of the same FE model.
 """
 
@@ -104,6 +105,25 @@ def rbe3_clamped_fe(fe, G, k):
 
 def ends(root, tip):
     return [Rbe3(ROOT_ID, [0, 0, 0], list(root)), Rbe3(TIP_ID, [L, 0, 0], list(tip))]
+
+
+def craig_bampton_ritz(fe, G, cutoff_hz, k=16):
+    """Free-free elastic frequencies (Hz) of the Rayleigh-Ritz problem of the full K and M on the
+    Craig-Bampton subspace of the RBE3 rows G, built here by elimination instead of Lagrange
+    multipliers: static modes u = u_p + T w (G u_p = e_j by the minimum-norm u_p, T from
+    `eliminate`, w minimising the strain energy) and the fixed-interface modes T phi (eigsh of
+    T^T K T, T^T M T) up to cutoff_hz."""
+    K, M = fe.stiffness, fe.mass
+    T = eliminate(G)
+    Kt, Mt = (T.T @ K @ T).tocsc(), (T.T @ M @ T).tocsc()
+    up = G.T @ np.linalg.inv(G @ G.T)
+    static = up + T @ spla.splu(Kt).solve(-(T.T @ (K @ up)))
+    lam, phi = spla.eigsh(Kt, k=k, M=Mt, sigma=0, which="LM")
+    f_fixed = np.sqrt(lam) / (2 * math.pi)
+    assert f_fixed.max() > cutoff_hz  # every fixed-interface mode below the cut-off is found
+    psi = np.hstack([static, T @ phi[:, f_fixed <= cutoff_hz]])
+    lam_r = la.eigh(psi.T @ (K @ psi), psi.T @ (M @ psi), eigvals_only=True)
+    return np.sqrt(np.abs(lam_r[6:])) / (2 * math.pi)  # six rigid-body modes first
 
 
 # --------------------------------------------------------------------------- invariants
@@ -275,10 +295,14 @@ def test_free_free_frequencies_converge(cantilever, free_free_fe):
     err48 = table[48] / ref - 1
     assert np.all(err48 < 2e-4)  # all eight (to 1812 Hz) within 0.02 % with 48 modes
     # modes well below the 2 kHz cut-off: bending 1, 2 (211, 577 Hz) within 0.5 %; the free-free
-    # torsion (1484 Hz) needs the antisymmetric fixed-interface torsion mode (2.9 kHz): 10.6 %
+    # torsion (1484 Hz) needs the antisymmetric fixed-interface torsion mode (2.9 kHz): 10.6 %.
+    # Exactly: the Ritz values of the full K, M on the same subspace, built here by elimination
     err = cut.frequencies[:8] / ref - 1
     assert np.all(err[:4] < 5e-3) and np.all(err > -1e-7)
-    assert err[6] == pytest.approx(0.1062, abs=1e-3)
+    G = np.vstack([rbe3_reference(fe.node_xyz, root, np.zeros(3), fe.n_dofs),
+                   rbe3_reference(fe.node_xyz, tip, np.array([L, 0, 0]), fe.n_dofs)])
+    ritz = craig_bampton_ritz(fe, G, 2000.0)[:8]
+    np.testing.assert_allclose(cut.frequencies[:8], ritz, rtol=1e-9)
 
 
 def test_cutoff_selects_the_fixed_interface_modes(cantilever):

@@ -3,7 +3,8 @@
 Numbers from outside the code: the hex27 cantilever of shared/data (Exudyn 1.13.6 on the same
 matrices: clamped bending 33.514, 208.539, 577.474 Hz, torsion 742.746 Hz), Timoshenko and
 Euler-Bernoulli beam theory for the same prism (33.379 / 33.421 Hz), rho V for the mass of a
-prism, EA/L for a bar, and the closed form of Rayleigh damping.
+prism, EA/L for a bar, the quarter-wave torsion frequency sqrt(G / rho) / (4 L) of a clamped
+shaft, the definitions of the mm-t-s units, and the closed form of Rayleigh damping.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import scipy.io
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
-from modelkit.flex.beam import Material
+from modelkit.flex.beam import Material, Segment, ShaftSpec, build_shaft
 from modelkit.flex.fe_import import (
     fe_mass_properties,
     read_dmig,
@@ -84,6 +85,59 @@ def test_hex27_cantilever_reads_with_its_mass_and_clamped_modes() -> None:
     f = clamped_frequencies(fe, root, k=7)
     # Exudyn on these matrices (12 fixed-interface modes = the exact clamped modes)
     np.testing.assert_allclose(f, [33.514, 33.514, 208.539, 208.539, 577.474, 577.474, 742.746], rtol=2e-5)
+
+
+@needs_hex27
+def test_hex27_cantilever_in_mm_t_s_reads_as_the_si_file(tmp_path: Path) -> None:
+    # Nastran's mm-t-s: 1 N/m = 1e-3 N/mm, 1 kg = 1e-3 t, 1 m = 1e3 mm
+    k_si = sp.csr_matrix(scipy.io.mmread(HEX27 / "stiffness.mtx.gz"))
+    m_si = sp.csr_matrix(scipy.io.mmread(HEX27 / "mass.mtx.gz"))
+    xyz = np.loadtxt(HEX27 / "nodes.csv", delimiter=",", skiprows=1)
+    m_path, k_path, n_path = tmp_path / "m.mtx", tmp_path / "k.mtx", tmp_path / "nodes.csv"
+    scipy.io.mmwrite(str(m_path), sp.tril(m_si * 1e-3), symmetry="symmetric", precision=17)
+    scipy.io.mmwrite(str(k_path), sp.tril(k_si * 1e-3), symmetry="symmetric", precision=17)
+    n_path.write_text("x,y,z\n" + "".join(f"{x!r},{y!r},{z!r}\n" for x, y, z in (xyz * 1e3).tolist()))
+    fe = read_matrix_market(m_path, k_path, n_path, length_unit="mm", mass_unit="t")
+    m, c, j = fe_mass_properties(fe)
+    rho, length, a = 7850.0, 1.0, 0.04  # README of the data: m = rho L a^2 = 12.56 kg
+    assert m == pytest.approx(rho * length * a * a, rel=1e-12)
+    np.testing.assert_allclose(c, [0.5, 0.0, 0.0], atol=1e-12)
+    assert j[1, 1] == pytest.approx(m * (length**2 + a * a) / 12, rel=1e-9)
+    root = np.array([int(v) for v in (HEX27 / "root_nodes.txt").read_text().split()])
+    # Exudyn 1.13.6 on the SI matrices: first bending 33.514 Hz (twice)
+    np.testing.assert_allclose(clamped_frequencies(fe, root, k=2), [33.514, 33.514], rtol=2e-5)
+    np.testing.assert_allclose(fe.node_xyz, xyz, rtol=1e-15, atol=1e-18)
+    for back, si in ((fe.mass, m_si), (fe.stiffness, k_si)):
+        scale = abs(si).max()
+        assert abs(back - si).max() <= 1e-14 * scale
+
+
+def test_dmig_six_dof_shaft_in_mm_t_s_scales_rotations_by_length_squared(tmp_path: Path) -> None:
+    # a solid steel shaft, 0.5 m long, d = 40 mm, 6 DOF per node (ux, uy, uz, rx, ry, rz)
+    length, d = 0.5, 0.04
+    fe = build_shaft(ShaftSpec([Segment(length, d, n_elements=40)], STEEL)).fe
+    # mm-t-s: energies in N mm = 1e3 J, displacements in mm = 1e3 m, rotations in rad as in SI,
+    # so an entry coupling DOF i and j reads 1e3 c_i c_j times its SI value, c = 1e-3 on
+    # translations and 1 on rotations (1 N/m = 1e-3 N/mm, 1 N m/rad = 1e3 N mm/rad,
+    # 1 kg = 1e-3 t, 1 kg m^2 = 1e3 t mm^2, 1 N/rad and 1 kg m unchanged)
+    c = sp.diags(np.tile([1e-3, 1e-3, 1e-3, 1.0, 1.0, 1.0], fe.node_ids.size))
+    punch, nodes = tmp_path / "shaft.pch", tmp_path / "grids.csv"
+    _write_dmig(punch, {"MAAX": 1e3 * c @ fe.mass @ c, "KAAX": 1e3 * c @ fe.stiffness @ c}, fe.node_ids, 6, "free")
+    nodes.write_text("".join(f"{i} {x!r} {y!r} {z!r}\n" for i, (x, y, z) in zip(fe.node_ids.tolist(), (fe.node_xyz * 1e3).tolist())))
+    back = read_dmig(punch, nodes, length_unit="mm", mass_unit="t")
+    assert back.dofs_per_node == 6
+    m, _, j = fe_mass_properties(back)
+    # solid circle: m = rho pi d^2 / 4 L; polar inertia m d^2 / 8 (from the rotational rx entries alone)
+    assert m == pytest.approx(7850.0 * math.pi * d * d / 4 * length, rel=1e-12)
+    assert j[0, 0] == pytest.approx(m * d * d / 8, rel=1e-12)
+    # torsion of the shaft clamped at x = 0: f = sqrt(G / rho) / (4 L) = 1603.8 Hz (quarter wave;
+    # 40 linear torsion elements are 6e-5 high); the fifth mode, after bending 1 and 2 in both
+    # planes (115 and 708 Hz)
+    f = clamped_frequencies(back, np.array([0]), k=5)
+    assert f[4] == pytest.approx(math.sqrt(STEEL.G / STEEL.rho) / (4 * length), rel=2e-4)
+    for a, b in ((back.mass, fe.mass), (back.stiffness, fe.stiffness)):
+        scale = abs(b).max()
+        assert abs(a - b).max() <= 1e-14 * scale
 
 
 def test_matrix_market_round_trip_is_identical(tmp_path: Path) -> None:
