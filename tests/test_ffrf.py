@@ -4,19 +4,24 @@ A spring tetrahedron (four 1 kg point masses on the six edges, bars of k = 1e5 N
 twice: (a) as one flexible body, Craig-Bampton reduced with three nodes as interfaces and the
 three fixed-interface modes of the fourth (a complete basis: 6 elastic modes), and (b) as four rigid bodies joined by six point-to-point springs, which is the
 same mechanics without any modal approximation. Both spin at 5 rad/s and a 20 N harmonic force
-at 40 Hz acts on one vertex; the vertex motions must agree. The FFRF terms that are left out
-(centrifugal stiffening, second order in q) are of the order (w_spin / w_elastic)^2 ~ 1e-4.
+at 40 Hz acts on one vertex; the vertex motions must agree, with the mean-axis frame (C_t = C_r
+= 0) and with the frame attached to an interface node (C_t, C_r != 0, so the inertia coupling
+R C_t q'', C_r q'' and the Coriolis term 2 w x C_t q' carry part of the motion). The FFRF
+equations keep the centrifugal load, the gyroscopic coupling and the spin softening (first
+order in q, modelkit/mbs/flexible.py); what they leave out is second order in q, of relative
+size |q| / edge ~ 1e-4 here.
 """
 
 from __future__ import annotations
 
 import itertools
+from pathlib import Path
 
 import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from modelkit.flex.craig_bampton import craig_bampton
+from modelkit.flex.craig_bampton import Rbe3, craig_bampton
 from modelkit.flex.model import FEModel
 from modelkit.mbs.assembly import assemble
 from modelkit.mbs.system import Body, Element, Excitation, FlexibleRef, Marker, Sensor, SolverSettings, System
@@ -81,9 +86,22 @@ def test_reduction_of_the_tetrahedron_is_complete() -> None:
     np.testing.assert_allclose(np.sort(body.frequencies), np.sqrt(omega2) / (2 * np.pi), rtol=1e-9)
 
 
-def test_ffrf_body_moves_like_the_discrete_model() -> None:
+def tetrahedron_body(frame: str):
+    """The complete reduction with the mean-axis frame, or with the frame attached to an RBE3
+    node of vertices 1-3 (the Exudyn convention; the frame then follows three of the four
+    masses, so the modes have C_t, C_r != 0 and the FFRF inertia coupling carries the motion)."""
+    if frame == "mean_axis":
+        return craig_bampton(tetrahedron_fe(), [1, 2, 3], n_modes=3, output_nodes=[4])
+    body = craig_bampton(tetrahedron_fe(), [Rbe3(9, None, [1, 2, 3])], n_modes=6, output_nodes=[1, 2, 3, 4],
+                         frame_node=9)
+    assert body.n_modes == 6 and np.abs(body.ct).max() > 0.5 and np.abs(body.cr).max() > 0.3  # sqrt(kg), sqrt(kg) m
+    return body
+
+
+@pytest.mark.parametrize("frame", ["mean_axis", "attached"])
+def test_ffrf_body_moves_like_the_discrete_model(frame: str) -> None:
     flexible = flexible_system()
-    body = craig_bampton(tetrahedron_fe(), [1, 2, 3], n_modes=3, output_nodes=[4])
+    body = tetrahedron_body(frame)
     assembly = assemble(flexible, load_flexible=lambda system, b: body)
     ffrf = vertex_paths(flexible, assembly)
     discrete = discrete_system()
@@ -98,37 +116,36 @@ def test_ffrf_body_moves_like_the_discrete_model() -> None:
     assert np.abs(ffrf - exact).max() < 1e-3 * np.abs(exact - exact[:, :1]).max()
 
 
-def test_spinning_flexible_shaft_stays_on_its_axis() -> None:
+def test_spinning_flexible_shaft_precesses_like_a_free_axisymmetric_body() -> None:
     """A free steel shaft (1 m, d = 50 mm, Timoshenko beam, Craig-Bampton with both ends as
-    interfaces and 6 fixed-interface modes) spinning at 300 rad/s about its axis: the spin
-    excites no bending (the centrifugal load of nodes on the axis is zero), so every node stays
-    on the axis and the kinetic energy J_x w^2 / 2 stays constant (Euler's equations)."""
+    interfaces and 6 fixed-interface modes) spinning at 300 rad/s about its axis with a small
+    transverse angular velocity (0.5 rad/s): torque-free, axisymmetric, so by Euler's equations
+    the spin component stays constant and the transverse one turns in the body frame at
+    lambda = (J_p - J_d) / J_d * Omega with J_p = m d^2 / 8, J_d = m (L^2 / 12 + d^2 / 16) about
+    the centre of mass (solid cylinder; Goldstein, Classical Mechanics, 3rd ed., sec. 5.6). The
+    coning bends the shaft by < 1e-6 m, far too little to move lambda by 1e-4."""
     from modelkit.flex.beam import Material, Segment, ShaftSpec, build_shaft
-    from modelkit.results.outputs import OutputPlan, sensor_channels
 
-    shaft = build_shaft(ShaftSpec([Segment(1.0, 0.05, 0.0, 20)], Material(2.1e11, 0.3, 7850.0),
-                                  named_nodes={"left": 0.0, "mid": 0.5, "right": 1.0}))
-    ends = [shaft.named_nodes["left"], shaft.named_nodes["right"]]
-    body_data = craig_bampton(shaft.fe, ends, n_modes=6, output_nodes=[shaft.named_nodes["mid"]])
-    spin = 300.0
-    body = Body("shaft", body_data.mass, ((1, 0, 0), (0, 1, 0), (0, 0, 1)), (0, 0, 0), (0, 0, 0), I3,
-                flexible=FlexibleRef("shaft.h5", body_data.n_modes), angular_velocity=(spin, 0.0, 0.0))
-    markers = tuple(Marker(f"shaft.{n}", "shaft", (x, 0.0, 0.0), I3, node=shaft.named_nodes[n])
-                    for n, x in (("left", 0.0), ("mid", 0.5), ("right", 1.0)))
-    system = System("spin", "m", "l", (), (body,), markers, (), (),
-                    tuple(Sensor(m.path.split(".")[1], m.path, "global", ("position",)) for m in markers), (0, 0, 0),
+    length, d, rho = 1.0, 0.05, 7850.0
+    shaft = build_shaft(ShaftSpec([Segment(length, d, 0.0, 20)], Material(2.1e11, 0.3, rho),
+                                  named_nodes={"left": 0.0, "right": length}))
+    body_data = craig_bampton(shaft.fe, [shaft.named_nodes["left"], shaft.named_nodes["right"]], n_modes=6)
+    spin, wobble = 300.0, 0.5
+    body = Body("shaft", body_data.mass, I3, (0, 0, 0), (0, 0, 0), I3,
+                flexible=FlexibleRef("shaft.h5", body_data.n_modes), angular_velocity=(spin, wobble, 0.0))
+    system = System("spin", "m", "l", (), (body,), (), (), (), (), (0, 0, 0),
                     SolverSettings("gen-alpha", 0.05, 2e-5, 5000.0, 1e-6, 1e-9, 1.0, "rest"), ("*",), ("*",), ())
     assembly = assemble(system, load_flexible=lambda s, b: body_data)
     chunks = list(integrator(assembly, system.solver).chunks(system.solver.t_end))
-    for plan in OutputPlan.of(assembly).sensors:
-        x = np.concatenate([sensor_channels(plan, c)["position"] for c in chunks])
-        assert np.abs(x[:, 1:]).max() < 1e-9  # radial deviation from the axis, m
-    omega = np.concatenate([c.u[:, 3:6] for c in chunks])
-    j_x = body_data.inertia[0, 0]  # polar inertia about the axis through the origin
-    np.testing.assert_allclose(omega[:, 0], spin, rtol=1e-9)
-    assert np.abs(omega[:, 1:]).max() < 1e-9 * spin
-    energy = 0.5 * j_x * omega[:, 0] ** 2
-    assert np.ptp(energy) < 1e-9 * energy[0]
+    t = np.concatenate([c.time for c in chunks])
+    omega = np.concatenate([c.u[:, 3:6] for c in chunks])  # body frame
+    mass = rho * np.pi * d**2 / 4 * length
+    j_p, j_d = mass * d**2 / 8, mass * (length**2 / 12 + d**2 / 16)
+    precession = (j_p - j_d) / j_d * spin  # rad/s, -299 rad/s: 2.4 turns in 0.05 s
+    np.testing.assert_allclose(omega[:, 0], spin, rtol=1e-6)
+    np.testing.assert_allclose(np.hypot(omega[:, 1], omega[:, 2]), wobble, rtol=1e-4)
+    rate = np.polyfit(t, np.unwrap(np.arctan2(omega[:, 2], omega[:, 1])), 1)[0]
+    assert rate == pytest.approx(precession, rel=1e-4)
 
 
 def test_elastic_frame_without_modes_is_the_rigid_frame() -> None:
@@ -169,3 +186,47 @@ def test_elastic_frame_without_modes_is_the_rigid_frame() -> None:
     a_flex, a_rigid = run(elastic, no_modes), run(rigid, assemble(rigid))
     assert np.abs(a_rigid).max() > 0.1  # the sweep moves it
     np.testing.assert_allclose(a_flex, a_rigid, atol=1e-6 * np.abs(a_rigid).max())
+
+
+HEX27 = Path("/work/shared/data/cantilever_hex27")
+
+
+@pytest.mark.skipif(not HEX27.is_dir(), reason=f"{HEX27} not available")
+def test_attached_frame_cantilever_matches_exudyn() -> None:
+    """Exudyn's FFRF dynamic reference (README of shared/data/cantilever_hex27, Exudyn 1.13.6):
+    the solid Hex27 cantilever, Craig-Bampton with the root face as one RBE2 node and 12
+    fixed-interface modes, the frame attached to that node (as Exudyn's ObjectFFRFreducedOrder),
+    held by a 6-DOF spring K = 1e10 N/m, 1e9 N m/rad, D = 1e-4 s K; damping D = beta K with
+    beta = 2 * 1 % / omega_1 (Euler-Bernoulli f1, exudyn_ffrf.py); Fz = 100 N sin(2 pi 50 t) spread
+    over the 25 tip nodes; gen-alpha rho_inf = 0.9, h = 1e-4 s, from rest: mean tip deflection
+    w(0.5 s) = -3.18949e-4 m, max |w| = 1.31909e-3 m. The frame's |C_t| is 3 sqrt(kg): the
+    clamp force balances m a + R C_t q''."""
+    import scipy.io
+
+    from modelkit.flex.craig_bampton import Rbe2
+
+    matrices = [sp.csr_matrix(scipy.io.mmread(HEX27 / f"{name}.mtx.gz")) for name in ("mass", "stiffness")]
+    fe = FEModel(*matrices, np.arange(1025), np.loadtxt(HEX27 / "nodes.csv", delimiter=",", skiprows=1), 3)
+    root = np.loadtxt(HEX27 / "root_nodes.txt", dtype=int)
+    tip = [int(i) for i in np.loadtxt(HEX27 / "tip_nodes.txt", dtype=int)]
+    body_data = craig_bampton(fe, [Rbe2(9001, (0.0, 0.0, 0.0), root)], n_modes=12, output_nodes=tip, frame_node=9001)
+    assert np.abs(body_data.ct).max() > 1.0
+    side, e_modulus, rho = 0.04, 2.1e11, 7850.0  # README
+    omega_1 = 1.875104068711961**2 * np.sqrt(e_modulus * side**4 / 12 / (rho * side**2))  # rad/s, L = 1 m
+    body_data.rayleigh, body_data.modal_damping = (0.0, 2 * 0.01 / omega_1), None
+    body = Body("beam", body_data.mass, I3, (0.5, 0, 0), (0, 0, 0), I3, flexible=FlexibleRef("cantilever.h5", 12))
+    markers = (Marker("ground.clamp", "ground", (0, 0, 0), I3), Marker("beam.root", "beam", (0, 0, 0), I3, node=9001),
+               *(Marker(f"beam.tip{i}", "beam", tuple(fe.node_xyz[i]), I3, node=i) for i in tip))
+    k_clamp = (1e10,) * 3 + (1e9,) * 3
+    clamp = Element("clamp", "bushing", "ground.clamp", "beam.root",
+                    {"stiffness": k_clamp, "damping": tuple(1e-4 * k for k in k_clamp), "preload": (0.0,) * 6,
+                     "dynamic_factor": 1.0, "frame": "from"})
+    force = dict(FORCE, direction=(0.0, 0.0, 1.0), amplitude=100.0 / len(tip), frequency=50.0)
+    system = System("cantilever", "m", "l", (), (body,), markers, (clamp,),
+                    tuple(Excitation(f"load{i}", "force", f"beam.tip{i}", None, force) for i in tip),
+                    tuple(Sensor(f"tip{i}", f"beam.tip{i}", "global", ("position",)) for i in tip), (0, 0, 0),
+                    SolverSettings("gen-alpha", 0.5, 1e-4, 1e4, 1e-6, 1e-9, 0.9, "rest"), ("*",), ("*",), ())
+    z = vertex_paths(system, assemble(system, load_flexible=lambda s, b: body_data))[:, :, 2]
+    w = (z - z[:, :1]).mean(axis=0)
+    assert w[-1] == pytest.approx(-3.18949e-4, rel=1e-4)
+    assert np.abs(w).max() == pytest.approx(1.31909e-3, rel=1e-4)
