@@ -20,6 +20,7 @@ from modelkit.kit.folder import read_kit
 from modelkit.kit.resolve import resolve_scenario
 from modelkit.mbs.assembly import assemble
 from modelkit.solve.time_integration import integrator
+from test_bearings import exact_hertz
 
 KIT = Path(__file__).resolve().parents[1]
 MOTOR_RPM = 2000.0
@@ -106,7 +107,14 @@ def test_mesh_reports_load_and_stiffness(held_run) -> None:
     P / T_max = 500 kW / 3.2 kN m (1492 rpm): T = P / omega. The transverse force on the pinion's
     base circle is T / r_b1 (r_b1 from ISO 21771: d = z m_n / cos(beta), tan(alpha_t) =
     tan(alpha_n) / cos(beta), r_b = d cos(alpha_t) / 2), the normal force along the helix
-    F_bt / cos(beta_b)."""
+    F_bt / cos(beta_b). The stiffness over the mesh cycles averages to c_gamma_alpha b of
+    ISO 6336-1:2019, clause 9 (method B; x = 0, h_fP = 1.25 m_n, solid steel blanks), by hand
+    1.2997e9 N/m: z_n = z / (cos^2(beta_b) cos(beta)) = 29.67, 73.58; q' = C1 + C2 / z_n1 +
+    C3 / z_n2 (C1..C3 of the standard's table for x = 0), c'_th = 1 / q' = 17.86 N/(mm um);
+    c' = c'_th C_M C_R C_B cos(beta), C_M = 0.8, C_R = 1, C_B = [1 + 0.5 (1.2 - h_fP / m_n)]
+    [1 - 0.02 (20 - alpha_n / deg)] = 0.975; c_gamma_alpha = c' (0.75 eps_alpha + 0.25) with
+    eps_alpha = g_alpha / p_bt = 1.557 (ISO 21771: r_a = r + m_n, g_alpha = sum
+    sqrt(r_a^2 - r_b^2) - a sin(alpha_t), p_bt = pi m_t cos(alpha_t))."""
     assembly, r = held_run
     e = assembly.element_paths.index("unit.gear_1.mesh")
     motor = assembly.element_paths.index("unit.motor.airgap")
@@ -119,8 +127,16 @@ def test_mesh_reports_load_and_stiffness(held_run) -> None:
     beta_b = np.arcsin(np.sin(beta) * np.cos(alpha_n))
     normal = torque / r_b / np.cos(beta_b)
     assert r["values"][late, e, 3].mean() == pytest.approx(normal, rel=0.03)
+    z_n = np.array([Z1, Z2]) / (np.cos(beta_b) ** 2 * np.cos(beta))
+    c_th = 1 / (0.04723 + 0.15551 / z_n[0] + 0.25791 / z_n[1])  # N/(mm um)
+    c_single = c_th * 0.8 * 1.0 * (1 + 0.5 * (1.2 - 1.25)) * np.cos(beta)  # C_M, C_R, C_B at alpha_n = 20 deg
+    r_ref = np.array([Z1, Z2]) * m_n / np.cos(beta) / 2
+    path = np.sqrt((r_ref + m_n) ** 2 - (r_ref * np.cos(alpha_t)) ** 2).sum() - r_ref.sum() * np.sin(alpha_t)
+    eps_alpha = path / (np.pi * m_n / np.cos(beta) * np.cos(alpha_t))
+    c_gamma_b = c_single * (0.75 * eps_alpha + 0.25) * 1e9 * 70e-3  # N/m: 1 N/(mm um) = 1e9 N/m^2, b = 70 mm
     k = r["values"][late, e, 0]
-    assert 1e9 < k.mean() < 3e9 and k.std() > 0.01 * k.mean()  # c_gamma b ~ 1.3e9 N/m, varying over the mesh cycle
+    assert k.mean() == pytest.approx(c_gamma_b, rel=0.01)
+    assert k.std() > 0.01 * k.mean()  # varying over the mesh cycle
 
 
 def test_helical_stage_swaps_to_spur_in_the_same_housing() -> None:
@@ -174,14 +190,74 @@ def test_operating_channels_of_the_loadcase(tmp_path: Path) -> None:
         assert output[-1] == pytest.approx(v_end / (0.3 - 0.1) * (t - 0.1 - 0.05), rel=1e-9)
 
 
+def _ring_displacement(assembly, system, path: str, pos: np.ndarray, quat: np.ndarray):
+    """(d, theta) of the shaft marker of bearing `path` against its seat marker, in the seat frame:
+    d = A_o^T (x_shaft - x_seat), theta = (-n_y, n_x, 0) the small tilt of the shaft axis n."""
+    from modelkit.mbs.rotations import quat_to_matrix
+
+    element = next(e for e in system.elements if e.path == path)
+    markers = assembly.model.markers
+
+    def pose(marker: str):
+        m = assembly.marker_paths.index(marker)
+        b, rot = int(markers.body[m]), np.zeros((3, 3))
+        quat_to_matrix(quat[b], rot)
+        return pos[b] + rot @ markers.position[m], rot @ markers.rotation[m]
+
+    (x_shaft, a_shaft), (x_seat, a_seat) = pose(element.marker_from), pose(element.marker_to)
+    axis = a_seat.T @ a_shaft[:, 2]
+    return a_seat.T @ (x_shaft - x_seat), np.array([-axis[1], axis[0], 0.0])
+
+
+def _rigid_ring_kxx(swap: str, d: np.ndarray, theta: np.ndarray, cage: float) -> float:
+    """K_xx = sum over the loaded contacts of dQ/d delta (n . e_x)^2, rings rigid (Harris & Kotzalas,
+    Rolling Bearing Analysis, 5th ed., ch. 7), at the ring displacement (d, theta) and cage angle.
+    The SKF 32044 X envelope 220 x 340 x 76 mm, radial clearance P_d = 20 um (components/bearing);
+    the rolling elements from the implementations' envelope rules: ball D = 0.3175 (340 - 220) mm =
+    38.1 mm, Z = round(0.55 pi d_m / D) = 13 on d_m = 280 mm, conformities 0.52 / 0.53, Hertz point
+    contact Q = K_n delta^1.5 (ch. 6: inner and outer contact in series, exact elliptic integrals);
+    tapered roller 26 of 28.2 x 53.2 mm at 16 deg, 20 slices each of Palmgren's line contact
+    delta = 3.84e-5 Q^0.9 / l^0.8 (mm, N) per raceway, so a roller has Q = 2^(-10/9) 8.06e4
+    l^(8/9) delta^(10/9) (N, mm). The ball term Q / |s| of the turning contact normal (below 1 %
+    here) is left out."""
+    dm, pd, kxx = 0.280, 20e-6, 0.0
+    if swap == "ball":
+        ball, balls, fi, fo = 38.1e-3, 13, 0.52, 0.53
+        gamma, e_eff = ball / dm, 2.08e11 / (1 - 0.3 ** 2)
+        k_i = exact_hertz(1 / (2 / ball + 2 * gamma / (ball * (1 - gamma))), 1 / (2 / ball - 1 / (fi * ball)), e_eff)[3]
+        k_o = exact_hertz(1 / (2 / ball - 2 * gamma / (ball * (1 + gamma))), 1 / (2 / ball - 1 / (fo * ball)), e_eff)[3]
+        k_n = ((1 / k_i) ** (2 / 3) + (1 / k_o) ** (2 / 3)) ** -1.5
+        groove = (fi + fo - 1) * ball  # A, the distance of the groove curvature centres
+        for psi in cage + 2 * np.pi * np.arange(balls) / balls:
+            e_r = np.array([np.cos(psi), np.sin(psi), 0.0])
+            u = d + np.cross(theta, (dm / 2 + (fi - 0.5) * ball) * e_r)  # the inner groove centre
+            s_r, s_a = groove - pd / 2 + u @ e_r, u[2]
+            delta = np.hypot(s_r, s_a) - groove
+            if delta > 0:
+                kxx += 1.5 * k_n * delta ** 0.5 * (s_r / np.hypot(s_r, s_a) * e_r[0]) ** 2
+        return kxx
+    roller, length, rollers, alpha, slices = 28.2e-3, 53.2e-3, 26, np.radians(16.0), 20
+    k_n = 2 ** (-10 / 9) * 8.06e4 * (length * 1e3) ** (8 / 9) * 1e3 ** (10 / 9)  # N/m^(10/9)
+    for psi in cage + 2 * np.pi * np.arange(rollers) / rollers:
+        e_r, e_z = np.array([np.cos(psi), np.sin(psi), 0.0]), np.array([0.0, 0.0, 1.0])
+        n = np.cos(alpha) * e_r + np.sin(alpha) * e_z
+        along = np.cos(alpha) * e_z - np.sin(alpha) * e_r  # the inner contact line
+        for t in (np.arange(slices) + 0.5) / slices * length - length / 2:
+            point = (dm - roller * np.cos(alpha)) / 2 * e_r - roller / 2 * np.sin(alpha) * e_z + t * along
+            delta = n @ (d + np.cross(theta, point)) - pd / 2 * np.cos(alpha)
+            if delta > 0:
+                kxx += 10 / 9 * k_n / slices * delta ** (1 / 9) * n[0] ** 2
+    return kxx
+
+
 @pytest.mark.parametrize("swap", ["ball", "tapered_roller"])
 def test_bearing_swap_changes_the_operating_stiffness(swap: str) -> None:
     """All six bearings of the unit swapped to one type, the same held operating point: the
-    linearised radial stiffness of the hollow-shaft bearing A (SKF 32044 X envelope, 220 x 340 x
-    76 mm). Plausible values: a line contact is several times stiffer than a point contact of
-    the same envelope (Harris & Kotzalas, Rolling Bearing Analysis, 5th ed., ch. 7: radial
-    stiffness of roller bearings ~1e9 N/m, of ball bearings of this size ~2e8 - 1e9 N/m, both
-    growing with load). The numbers are printed in the issue note."""
+    linearised radial stiffness K_xx of the hollow-shaft bearing A (SKF 32044 X envelope) equals
+    the rigid-ring sum of its contacts' load-deflection laws at the ring displacement of the run
+    (`_rigid_ring_kxx`) within 3 %. At this operating point (the helical stages also push the
+    hollow shaft axially) K_xx is 5.95e8 N/m with balls and 9.80e9 N/m with tapered rollers: the
+    line contacts are many times stiffer (Harris & Kotzalas, ch. 7)."""
     from modelkit.mbs.bearing_stiffness import bearing_stiffness
     from modelkit.solve.time_integration import integrator as make
 
@@ -194,9 +270,10 @@ def test_bearing_swap_changes_the_operating_stiffness(swap: str) -> None:
                           last.z[-1])
     assert sorted(k) == sorted(f"unit.bearing_{n}.bearing" for n in
                                ("motor_nde", "motor_de", "pinion_a", "pinion_b", "wheel_a", "wheel_b"))
-    radial = np.hypot(k["unit.bearing_wheel_a.bearing"][0, 0], k["unit.bearing_wheel_a.bearing"][1, 1])
-    bounds = {"ball": (1e8, 1.5e9), "tapered_roller": (1e9, 2e10)}[swap]
-    assert bounds[0] < radial < bounds[1], radial
+    path = "unit.bearing_wheel_a.bearing"
+    d, theta = _ring_displacement(assembly, system, path, last.pos[-1], last.quat[-1])
+    cage = last.z[-1][assembly.state_elements.index(assembly.element_paths.index(path))]
+    assert k[path][0, 0] == pytest.approx(_rigid_ring_kxx(swap, d, theta, cage), rel=0.03)
 
 
 def test_static_equilibrium_settles_the_rotors_on_their_bearings() -> None:

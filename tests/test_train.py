@@ -95,7 +95,8 @@ def _effective_mass(assembly) -> float:
 
 def test_train_accelerates_as_tractive_effort_over_mass() -> None:
     """1.5 s of the ride: both motors on their torque limit (below the corner speed); the train's
-    acceleration is (sum i T / r - F_res) / m_eff within 3 %."""
+    acceleration is (sum i T / r - F_res) / m_eff within 0.2 %, tight enough to weigh the spinning
+    parts: the rotors' i^2 J_m / r^2 are 1.3 % of m_eff, the wheelsets' J_w / r^2 2.1 %."""
     assembly, r = _ride(1.5)
     t = r["time"]
     paths = assembly.body_paths
@@ -116,7 +117,10 @@ def test_train_accelerates_as_tractive_effort_over_mass() -> None:
     assert resistance == pytest.approx(1500 + 30 * v + 5 * v * v, rel=1e-3)  # Davis of components/train_mass
     m_eff = _effective_mass(assembly)  # 99.8 t + 3.6 t
     expected = (RATIO * torque.sum() / R0 - resistance) / m_eff  # 0.62 m/s^2
-    assert acc == pytest.approx(expected, rel=3e-2)
+    assert acc == pytest.approx(expected, rel=2e-3)
+    # without the rotors (2 x 4 kg m^2) or the wheelsets (460 kg m^2) referred to the rim, Newton misses by over 1 %
+    for spinning in (2 * 4 * RATIO ** 2 / R0 ** 2, 460 / R0 ** 2):
+        assert abs(acc * (m_eff - spinning) / (expected * m_eff) - 1.0) > 1e-2
     # the lumped mass follows the car (coupler), and nothing slips: every wheel rolls
     np.testing.assert_allclose(r["u"][window, 6 * train], v_com[window], atol=0.02)
     for name in ("car.motor_bogie.wheelset_1.wheelset", "car.motor_bogie.wheelset_2.wheelset"):
