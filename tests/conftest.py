@@ -6,6 +6,7 @@ implementation, and sets one parameter at every override layer.
 
 from __future__ import annotations
 
+import os
 import textwrap
 from pathlib import Path
 
@@ -13,6 +14,20 @@ import pytest
 from typer.testing import CliRunner
 
 from modelkit_cli.app import OPTIONS, app
+
+
+def _shared_data(name: str) -> Path | None:
+    """A data set of the project's shared folder (FE models written by other codes): in
+    $MODELKIT_SHARED_DATA, in ../shared/data beside the repository, or in /work/shared/data."""
+    root = Path(__file__).resolve().parents[1]
+    for folder in (os.environ.get("MODELKIT_SHARED_DATA", ""), root.parent / "shared" / "data", "/work/shared/data"):
+        if folder and (Path(folder) / name / "mass.mtx.gz").is_file():
+            return Path(folder) / name
+    return None
+
+
+HEX27 = _shared_data("cantilever_hex27")  # the solid Hex27 cantilever and its Exudyn figures (README)
+needs_hex27 = pytest.mark.skipif(HEX27 is None, reason="shared/data/cantilever_hex27 not found")
 
 BASE_KIT = {
     "components/mass/component.yaml": """

@@ -13,7 +13,6 @@ frequencies of the same FE model.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,6 +21,7 @@ import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from conftest import HEX27
 from modelkit.flex.craig_bampton import (
     Rbe2,
     Rbe3,
@@ -36,8 +36,7 @@ from modelkit.flex.craig_bampton import (
 from modelkit.flex.invariants import rigid_mass_matrix, volume_integrals
 from modelkit.flex.model import FEModel
 
-DATA = Path("/work/shared/data/cantilever_hex27")
-L, B, RHO = 1.0, 0.04, 7850.0  # README of DATA
+L, B, RHO = 1.0, 0.04, 7850.0  # README of HEX27
 ROOT_ID, TIP_ID = 9001, 9002  # RBE3 node ids (the FE node ids are 0..1024)
 
 
@@ -48,13 +47,13 @@ def skew(v):
 
 @pytest.fixture(scope="module")
 def cantilever():
-    if not DATA.is_dir():
-        pytest.skip(f"{DATA} not available")
-    M = sp.csr_matrix(scipy.io.mmread(DATA / "mass.mtx.gz"))
-    K = sp.csr_matrix(scipy.io.mmread(DATA / "stiffness.mtx.gz"))
-    xyz = np.loadtxt(DATA / "nodes.csv", delimiter=",", skiprows=1)
-    root = np.loadtxt(DATA / "root_nodes.txt", dtype=int)
-    tip = np.loadtxt(DATA / "tip_nodes.txt", dtype=int)
+    if HEX27 is None:
+        pytest.skip("shared/data/cantilever_hex27 not found")
+    M = sp.csr_matrix(scipy.io.mmread(HEX27 / "mass.mtx.gz"))
+    K = sp.csr_matrix(scipy.io.mmread(HEX27 / "stiffness.mtx.gz"))
+    xyz = np.loadtxt(HEX27 / "nodes.csv", delimiter=",", skiprows=1)
+    root = np.loadtxt(HEX27 / "root_nodes.txt", dtype=int)
+    tip = np.loadtxt(HEX27 / "tip_nodes.txt", dtype=int)
     fe = FEModel(M, K, np.arange(len(xyz)), xyz, 3, description="hex27 cantilever")
     return fe, root, tip
 
@@ -320,7 +319,7 @@ def test_cutoff_selects_the_fixed_interface_modes(cantilever):
 
 
 def test_exudyn_cantilever_reproduced_with_the_root_face_held(cantilever):
-    """Exudyn (README of DATA) clamps the root face through a rigid RBE2 interface: every root
+    """Exudyn (README of HEX27) clamps the root face through a rigid RBE2 interface: every root
     node is held. Attaching the 25 root nodes directly (75 boundary DOF) and holding them is the
     same condition: the 12 fixed-interface modes are Exudyn's."""
     fe, root, tip = cantilever

@@ -10,7 +10,6 @@ shaft, the definitions of the mm-t-s units, and the closed form of Rayleigh damp
 from __future__ import annotations
 
 import math
-import os
 import textwrap
 from pathlib import Path
 
@@ -20,6 +19,7 @@ import scipy.io
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
+from conftest import HEX27, needs_hex27
 from modelkit.flex.beam import Material, Segment, ShaftSpec, build_shaft
 from modelkit.flex.fe_import import (
     fe_mass_properties,
@@ -33,20 +33,9 @@ from modelkit.flex.model import FEModel
 from modelkit.flex.spec import build_flexible_body, rayleigh_coefficients
 from modelkit.kit.errors import KitError
 
-ROOT = Path(__file__).resolve().parents[1]
 STEEL = Material(210e9, 0.3, 7850.0)
 
 
-def _shared_data() -> Path | None:
-    candidates = [os.environ.get("MODELKIT_SHARED_DATA", ""), ROOT.parent / "shared" / "data", "/work/shared/data"]
-    for c in candidates:
-        if c and (Path(c) / "cantilever_hex27" / "mass.mtx.gz").is_file():
-            return Path(c) / "cantilever_hex27"
-    return None
-
-
-HEX27 = _shared_data()
-needs_hex27 = pytest.mark.skipif(HEX27 is None, reason="shared/data/cantilever_hex27 not found")
 
 
 def clamped_frequencies(fe: FEModel, fixed_nodes: np.ndarray, k: int = 6) -> np.ndarray:

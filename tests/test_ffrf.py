@@ -21,6 +21,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
+from conftest import HEX27, needs_hex27
 from modelkit.flex.craig_bampton import Rbe3, craig_bampton
 from modelkit.flex.model import FEModel
 from modelkit.mbs.assembly import assemble
@@ -188,10 +189,7 @@ def test_elastic_frame_without_modes_is_the_rigid_frame() -> None:
     np.testing.assert_allclose(a_flex, a_rigid, atol=1e-6 * np.abs(a_rigid).max())
 
 
-HEX27 = Path("/work/shared/data/cantilever_hex27")
-
-
-@pytest.mark.skipif(not HEX27.is_dir(), reason=f"{HEX27} not available")
+@needs_hex27
 def test_attached_frame_cantilever_matches_exudyn() -> None:
     """Exudyn's FFRF dynamic reference (README of shared/data/cantilever_hex27, Exudyn 1.13.6):
     the solid Hex27 cantilever, Craig-Bampton with the root face as one RBE2 node and 12
