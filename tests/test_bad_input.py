@@ -15,6 +15,18 @@ import pytest
 from conftest import BASE_KIT, Cli, write_kit
 
 RESOLVE = ("resolve", "scenarios/sc.yaml")
+SPRING_IMPL = "components/spring/linear/implementation.yaml"
+SPRING_ELEMENT = "type: spring_damper\n    from: port.a\n    to: port.b\n    parameters: {stiffness: =k, damping: =c}"
+BALLS = "balls: 9, ball_diameter: 10 mm, pitch_diameter: 50 mm"
+AIR_BAG = "effective_area: 0.12 m^2, bag_volume: 40 l, reservoir_volume: 60 l, static_load: 60 kN, pipe_diameter: 0"
+
+
+def _family(family: str, parameters: str) -> str:
+    """The base kit's spring element turned into an element of `family` (the kit has no such element),
+    one property a line (`parameters` is "name: value, ..."), so that the reported line names the property."""
+    lines = "".join(f"\n      {p}" for p in parameters.split(", "))
+    return f"type: {family}\n    from: port.a\n    to: port.b\n    parameters:{lines}"
+
 
 # (id, file, old text, new text, line marker in the new file, message fragment, command)
 CASES = [
@@ -107,6 +119,27 @@ CASES = [
      "never uses port 'b'", RESOLVE),
     ("unknown-family-property", "components/spring/linear/implementation.yaml", "damping: =c", "dampng: =c", "dampng",
      "'spring_damper' has no property 'dampng' (did you mean 'damping'?)", RESOLVE),
+    # family property bounds (modelkit/mbs/families.py): open and closed bounds, whole numbers, and the
+    # order of two properties, reported at the given one
+    ("property-whole-number", SPRING_IMPL, SPRING_ELEMENT,
+     _family("ball_bearing", BALLS.replace("balls: 9", "balls: 8.5")), "balls: 8.5",
+     "property 'balls' = 8.5 must be a whole number", RESOLVE),
+    ("property-open-lower-bound", SPRING_IMPL, SPRING_ELEMENT,
+     _family("ball_bearing", BALLS + ", inner_conformity: 0.5"), "inner_conformity",
+     "property 'inner_conformity' = 0.5 must be greater than 0.5", RESOLVE),
+    ("property-upper-bound", SPRING_IMPL, SPRING_ELEMENT,
+     _family("air_spring", AIR_BAG + ", polytropic_exponent: 1.67"), "polytropic_exponent",
+     "property 'polytropic_exponent' = 1.67 must be at most 1.4", RESOLVE),
+    ("property-open-upper-bound", SPRING_IMPL, SPRING_ELEMENT,
+     _family("wheel_rail", "rolling_radius: 460 mm, wheel_poisson_ratio: 0.5"), "wheel_poisson_ratio",
+     "property 'wheel_poisson_ratio' = 0.5 must be below 0.5", RESOLVE),
+    ("property-order", SPRING_IMPL, SPRING_ELEMENT,
+     _family("ball_bearing", BALLS.replace("ball_diameter: 10 mm", "ball_diameter: 60 mm")), "ball_diameter",
+     "property 'ball_diameter' (0.06 m) must be below 'pitch_diameter' (0.05 m): the balls sit on the pitch circle",
+     RESOLVE),
+    ("property-order-at-the-given-one", SPRING_IMPL, SPRING_ELEMENT,
+     _family("wheel_rail", "rolling_radius: 460 mm, adhesion_reduction: 0.3"), "adhesion_reduction",
+     "property 'slip_reduction' (1) must be at most 'adhesion_reduction' (0.3): Polach's k_S <= k_A", RESOLVE),
     ("reserved-parameter-name", "components/spring/component.yaml", "  c: {unit: N*s/m, default: 10}",
      "  c: {unit: N*s/m, default: 10}\n  pi: {unit: '1', default: 3}", "pi:", "'pi' cannot name a parameter", RESOLVE),
     ("irregularity-unknown-spectrum", "loadcases/lc.yaml", "excitations:",

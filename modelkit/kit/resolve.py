@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import operator
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, fields, is_dataclass, replace
 from pathlib import Path
@@ -39,8 +40,9 @@ from modelkit.kit.placement import Placement, cardan_matrix
 from modelkit.kit.expressions import is_expression
 from modelkit.kit.scenario_base import effective_scenario
 from modelkit.kit.tables import check_increasing, read_table
+from modelkit.kit.units import format_quantity
 from modelkit.mbs import system as sysm
-from modelkit.mbs.families import FAMILIES, FamilySpec
+from modelkit.mbs.families import FAMILIES, FamilySpec, PropertySpec
 from modelkit.flex.body_file import flexible_modes
 from modelkit.flex.inline_beam import BeamBody, BeamDisk, BeamSegment, BuiltBeam, beam_body_file
 
@@ -97,6 +99,22 @@ class Node:
 
 def _join(prefix: str, name: str) -> str:
     return f"{prefix}.{name}" if prefix else name
+
+
+# PropertySpec's bounds: the field, the test a value must pass, the words of the message
+_BOUNDS = (("min", operator.ge, "at least"), ("above", operator.gt, "greater than"), ("max", operator.le, "at most"),
+           ("below", operator.lt, "below"))
+
+
+def _check_bounds(prop: PropertySpec, value: float, unit: str, label: str, where: Where) -> None:
+    """A KitError at `where` when the SI `value` breaks one of the property's bounds or is not whole."""
+    for field_name, inside, relation in _BOUNDS:
+        bound = getattr(prop, field_name)
+        if bound is not None and not inside(value, bound):
+            raise KitError(f"{label} = {format_quantity(value, unit)} must be {relation} "
+                           f"{format_quantity(bound, unit)}", where)
+    if prop.integer and value != round(value):
+        raise KitError(f"{label} = {value:g} must be a whole number", where)
 
 
 def _as_tuple(m: np.ndarray) -> tuple:
@@ -514,10 +532,19 @@ class Resolver:
                                      for i, v in enumerate(raw))
             if prop.kind == "quantity":
                 values = result[name] if isinstance(result[name], tuple) else (result[name],)
-                if prop.min is not None and any(v < prop.min for v in values):  # type: ignore[operator]
-                    raise KitError(f"{label} must be at least {prop.min:g} (SI)", where)
-                if prop.positive and any(v <= 0 for v in values):  # type: ignore[operator]
-                    raise KitError(f"{label} must be greater than zero", where)
+                for i, v in enumerate(values):
+                    _check_bounds(prop, v, prop.unit_of(i), label if len(values) == 1 else f"{label}[{i}]", where)
+        for order in spec.order:
+            low, high = result.get(order.lower), result.get(order.upper)
+            if low is None or high is None or (low < high if order.strict else low <= high):  # type: ignore[operator]
+                continue
+            name = order.lower if order.lower in given or order.upper not in given else order.upper
+            relation = "below" if order.strict else "at most"
+            unit = spec.properties[order.lower].unit_of(0)
+            raise KitError(f"{what} property '{order.lower}' ({format_quantity(low, unit)}) must be {relation} "
+                           f"'{order.upper}' ({format_quantity(high, unit)})" + (f": {order.reason}" if order.reason
+                                                                                  else ""),
+                           entry.where(*loc, "parameters", name))
         return result
 
     def apply_initial_motion(self) -> None:

@@ -31,13 +31,31 @@ class PropertySpec:
     default: float | tuple[float, ...] | str | None = None
     kind: PropertyKind = "quantity"
     choices: tuple[str, ...] = ()
+    # bounds in SI, each value checked at resolution: min <= v, above < v (above=0.0: a divisor,
+    # e.g. a series damper's damping), v <= max, v < below (e.g. a Poisson ratio below 0.5)
     min: float | None = None
-    positive: bool = False  # the value must exceed zero (a divisor, e.g. a series damper's damping)
+    above: float | None = None
+    max: float | None = None
+    below: float | None = None
+    integer: bool = False  # a count (teeth, balls, slices, pole pairs): a whole number
     min_rows: int = 2  # tables: 2 for an interpolated curve, 1 for a list (e.g. excitation orders)
     description: str = ""
 
     def unit_of(self, index: int) -> str:
         return self.unit[index] if isinstance(self.unit, tuple) else self.unit
+
+
+@dataclass(frozen=True)
+class PropertyOrder:
+    """Two scalar properties of a family in order: `lower` below `upper` (`strict`) or at most it,
+    e.g. a ball diameter below the pitch diameter. Resolution checks it on the values (given or
+    default; a property that is left out without a default is not checked) and names the place of
+    `lower` (of `upper` when only that one is given)."""
+
+    lower: str
+    upper: str
+    strict: bool = True
+    reason: str = ""
 
 
 # channels every element writes (results/writer.py); a family's values must use other names
@@ -57,13 +75,20 @@ class FamilySpec:
     # internal quantities the kernel writes to Work.elem_values[row, k] (k < forces.N_VALUES), in
     # this order, as (name, unit, description); the result file has forces/<element>/<name>
     values: tuple[tuple[str, str, str], ...] = ()
+    order: tuple[PropertyOrder, ...] = ()  # relations between properties that bounds cannot express
 
     def __post_init__(self) -> None:
         clash = {v[0] for v in self.values} & ELEMENT_CHANNELS
         if clash:
             raise ValueError(f"family '{self.name}': value names {sorted(clash)} clash with the element channels")
+        for o in self.order:
+            for name in (o.lower, o.upper):
+                prop = self.properties.get(name)
+                if prop is None or prop.kind != "quantity" or prop.size != 1:
+                    raise ValueError(f"family '{self.name}': order {o.lower} < {o.upper} needs scalar properties")
 
 
+_HALF_PI = 1.5707963267948966  # rad, 90 deg
 _TRANSLATION_ROTATION = ("N/m",) * 3 + ("N*m/rad",) * 3
 _TRANSLATION_ROTATION_DAMPING = ("N*s/m",) * 3 + ("N*m*s/rad",) * 3
 _FORCE_TORQUE = ("N",) * 3 + ("N*m",) * 3
@@ -135,7 +160,7 @@ FAMILIES: dict[str, FamilySpec] = {
                                                     description="g_j of the three Maxwell branches (branch stiffness "
                                                                 "g_j k; 0 switches a branch off): k(omega -> inf) = "
                                                                 "k (1 + sum g_j)"),
-                "relaxation_time": PropertySpec("s", size=3, positive=True,
+                "relaxation_time": PropertySpec("s", size=3, above=0.0,
                                                 description="tau_j = c_j / k_j of the branches"),
                 "damping": PropertySpec(_TRANSLATION_ROTATION_DAMPING, size=6, required=False, default=(0.0,) * 6,
                                         min=0.0, description="viscous damping parallel to the springs"),
@@ -170,7 +195,7 @@ FAMILIES: dict[str, FamilySpec] = {
             "seed 002, III (series visco-elastic damper with an extra state x1)",
             {
                 "stiffness": PropertySpec("N/m", min=0.0),
-                "damping": PropertySpec("N*s/m", positive=True),
+                "damping": PropertySpec("N*s/m", above=0.0),
                 "force_curve": PropertySpec(("m", "N"), kind="table", required=False,
                                             description="spring force over spring deflection, replaces stiffness"),
                 "damping_curve": PropertySpec(("m/s", "N"), kind="table", required=False,
@@ -203,16 +228,16 @@ FAMILIES: dict[str, FamilySpec] = {
             "Docquier, Fisette & Jeanmart, Veh. Syst. Dyn. 52 (2014) 1535; Berg, Veh. Syst. Dyn. 32 (1999) 143; "
             "Oda & Nishimura, Bull. JSME 13 (1970) 1140; seed 002, V; modelkit/mbs/elements/air_spring.py",
             {
-                "effective_area": PropertySpec("m^2", positive=True, description="effective area A_e at the design "
+                "effective_area": PropertySpec("m^2", above=0.0, description="effective area A_e at the design "
                                                                                    "height"),
                 "area_gradient": PropertySpec("m^2/m", required=False, default=0.0,
                                               description="dA_e / d(compression): growth of the effective area as "
                                                           "the bag is compressed (adds (p - p_atm) g to the stiffness)"),
-                "bag_volume": PropertySpec("m^3", positive=True, description="bag volume V1 at the design height"),
-                "reservoir_volume": PropertySpec("m^3", positive=True, description="auxiliary reservoir volume V2"),
+                "bag_volume": PropertySpec("m^3", above=0.0, description="bag volume V1 at the design height"),
+                "reservoir_volume": PropertySpec("m^3", above=0.0, description="auxiliary reservoir volume V2"),
                 "static_load": PropertySpec("N", min=0.0, description="load carried at the design height: sets the "
                                                                         "design pressure p0 = p_atm + load / A_e"),
-                "polytropic_exponent": PropertySpec("1", required=False, default=1.4, min=1.0,
+                "polytropic_exponent": PropertySpec("1", required=False, default=1.4, min=1.0, max=1.4,
                                                     description="n of p / rho^n = const: 1 isothermal, 1.4 adiabatic"),
                 "pipe_diameter": PropertySpec("m", min=0.0, description="inner diameter d of the connecting pipe "
                                                                         "(orifice area pi d^2 / 4); 0 seals the bag"),
@@ -221,15 +246,15 @@ FAMILIES: dict[str, FamilySpec] = {
                 "loss_coefficient": PropertySpec("1", required=False, default=0.0, min=0.0,
                                                  description="zeta of the quadratic loss dp = zeta rho v^2 / 2 "
                                                              "(orifice, pipe entry and exit)"),
-                "viscosity": PropertySpec("Pa*s", required=False, default=1.81e-5, positive=True,
+                "viscosity": PropertySpec("Pa*s", required=False, default=1.81e-5, above=0.0,
                                           description="dynamic viscosity of air (1.81e-5 Pa s at 20 degC)"),
                 "critical_reynolds": PropertySpec("1", required=False, default=2000.0, min=0.0,
                                                   description="below this Reynolds number of the pipe flow the "
                                                               "quadratic loss turns linear (laminar); 0: quadratic "
                                                               "down to zero flow"),
-                "temperature": PropertySpec("K", required=False, default=293.15, positive=True,
+                "temperature": PropertySpec("K", required=False, default=293.15, above=0.0,
                                             description="gas temperature at the design state (for its density)"),
-                "atmospheric_pressure": PropertySpec("Pa", required=False, default=101325.0, positive=True),
+                "atmospheric_pressure": PropertySpec("Pa", required=False, default=101325.0, above=0.0),
                 "stiffness": PropertySpec(_TRANSLATION_ROTATION, size=6, required=False, default=(0.0,) * 6, min=0.0,
                                           description="bellows: shear x, y, (z, added to the gas), tilt, tilt, torsion"),
                 "damping": PropertySpec(_TRANSLATION_ROTATION_DAMPING, size=6, required=False, default=(0.0,) * 6,
@@ -247,8 +272,9 @@ FAMILIES: dict[str, FamilySpec] = {
             "seed 003, eq. 2: c = c_dyn / sqrt(1 + tan^2 delta), d = c tan(delta) / (2 pi f)",
             {
                 "dynamic_stiffness": PropertySpec(_TRANSLATION_ROTATION, size=6, min=0.0),
-                "loss_angle": PropertySpec("rad", size=6, min=0.0),
-                "frequency": PropertySpec("Hz", min=0.0, description="reference frequency of the data"),
+                "loss_angle": PropertySpec("rad", size=6, min=0.0, below=_HALF_PI,
+                                           description="delta of tan(delta) = k'' / k', below 90 deg"),
+                "frequency": PropertySpec("Hz", above=0.0, description="reference frequency of the data"),
             },
         ),
         FamilySpec(
@@ -259,7 +285,7 @@ FAMILIES: dict[str, FamilySpec] = {
             {
                 "stiffness": PropertySpec("N/m", min=0.0, description="series spring k1"),
                 "parallel_stiffness": PropertySpec("N/m", min=0.0, description="spring k2 parallel to the damper"),
-                "damping": PropertySpec("N*s/m", positive=True),
+                "damping": PropertySpec("N*s/m", above=0.0),
             },
             internal_states=1,
         ),
@@ -270,27 +296,28 @@ FAMILIES: dict[str, FamilySpec] = {
             "Harris & Kotzalas, Rolling Bearing Analysis, 5th ed. (2007), ch. 2, 6, 7; Hamrock-Brewe (1977) "
             "ellipse approximations; ISO/TS 16281 (DIN 26281) clearance; modelkit/mbs/elements/ball_bearing.py",
             {
-                "balls": PropertySpec("1", min=3.0, description="number of balls Z"),
-                "ball_diameter": PropertySpec("m", min=0.0, description="ball diameter D"),
-                "pitch_diameter": PropertySpec("m", min=0.0, description="pitch circle diameter d_m"),
-                "contact_angle": PropertySpec("rad", required=False, default=0.0, min=0.0,
-                                              description="nominal (unloaded, zero-clearance) contact angle; "
-                                                          "the loaded angle follows the groove centres"),
+                "balls": PropertySpec("1", min=3.0, integer=True, description="number of balls Z"),
+                "ball_diameter": PropertySpec("m", above=0.0, description="ball diameter D (below d_m)"),
+                "pitch_diameter": PropertySpec("m", above=0.0, description="pitch circle diameter d_m"),
+                "contact_angle": PropertySpec("rad", required=False, default=0.0, min=0.0, below=_HALF_PI,
+                                              description="nominal (unloaded, zero-clearance) contact angle, below "
+                                                          "90 deg; the loaded angle follows the groove centres"),
                 "radial_clearance": PropertySpec("m", required=False, default=0.0, min=0.0,
                                                  description="operating radial internal clearance (ISO 5753-1: total "
                                                              "radial play = diametral clearance P_d; each ball has "
                                                              "P_d / 2 of play); no preload"),
-                "inner_conformity": PropertySpec("1", required=False, default=0.52, min=0.5,
-                                                 description="inner groove radius / ball diameter"),
-                "outer_conformity": PropertySpec("1", required=False, default=0.53, min=0.5,
-                                                 description="outer groove radius / ball diameter"),
-                "youngs_modulus": PropertySpec("Pa", required=False, default=2.08e11, min=0.0),
-                "poisson_ratio": PropertySpec("1", required=False, default=0.3, min=0.0),
+                "inner_conformity": PropertySpec("1", required=False, default=0.52, above=0.5,
+                                                 description="inner groove radius / ball diameter (> 0.5)"),
+                "outer_conformity": PropertySpec("1", required=False, default=0.53, above=0.5,
+                                                 description="outer groove radius / ball diameter (> 0.5)"),
+                "youngs_modulus": PropertySpec("Pa", required=False, default=2.08e11, above=0.0),
+                "poisson_ratio": PropertySpec("1", required=False, default=0.3, min=0.0, below=0.5),
                 "damping": PropertySpec("N*s/m", required=False, default=0.0, min=0.0,
                                         description="bearing damping, split over the loaded contacts in proportion "
                                                     "to their contact stiffness"),
             },
             internal_states=1,  # cage angle
+            order=(PropertyOrder("ball_diameter", "pitch_diameter", reason="the balls sit on the pitch circle"),),
         ),
         FamilySpec(
             "roller_bearing",
@@ -299,17 +326,18 @@ FAMILIES: dict[str, FamilySpec] = {
             "ISO/TS 16281:2008 (DIN 26281) slicing and logarithmic profile; Palmgren, Ball and Roller Bearing "
             "Engineering (1959), line contact; modelkit/mbs/elements/roller_bearing.py",
             {
-                "rollers": PropertySpec("1", min=3.0, description="number of rollers Z"),
-                "roller_diameter": PropertySpec("m", min=0.0, description="(mean) roller diameter D"),
-                "roller_length": PropertySpec("m", min=0.0, description="effective contact length l"),
-                "pitch_diameter": PropertySpec("m", min=0.0, description="pitch circle diameter d_m"),
-                "contact_angle": PropertySpec("rad", required=False, default=0.0, min=0.0,
+                "rollers": PropertySpec("1", min=3.0, integer=True, description="number of rollers Z"),
+                "roller_diameter": PropertySpec("m", above=0.0, description="(mean) roller diameter D (below d_m)"),
+                "roller_length": PropertySpec("m", above=0.0, description="effective contact length l"),
+                "pitch_diameter": PropertySpec("m", above=0.0, description="pitch circle diameter d_m"),
+                "contact_angle": PropertySpec("rad", required=False, default=0.0, min=0.0, max=_HALF_PI,
                                               description="contact angle (0: cylindrical); with a > 0 the bearing "
                                                           "carries the shaft's axial load toward +z of the markers"),
                 "radial_clearance": PropertySpec("m", required=False, default=0.0,
                                                  description="operating radial clearance (ISO 5753-1: total radial "
                                                              "play); negative = preload"),
-                "slices": PropertySpec("1", required=False, default=10.0, min=1.0, description="slices per roller"),
+                "slices": PropertySpec("1", required=False, default=10.0, min=1.0, integer=True,
+                                      description="slices per roller"),
                 "crowning": PropertySpec("m", required=False, default=0.0, min=0.0,
                                          description="logarithmic profile c ln(1/(1 - (2x/l)^2)) (Lundberg); "
                                                      "ISO/TS 16281 reference c = 0.00035 D; 0: straight rollers"),
@@ -318,6 +346,7 @@ FAMILIES: dict[str, FamilySpec] = {
                                                     "to their contact stiffness"),
             },
             internal_states=1,  # cage angle
+            order=(PropertyOrder("roller_diameter", "pitch_diameter", reason="the rollers sit on the pitch circle"),),
         ),
         FamilySpec(
             "gear_mesh",
@@ -326,30 +355,32 @@ FAMILIES: dict[str, FamilySpec] = {
             "tooth stiffness varying over the mesh cycle, sliced over the face width",
             "ISO 6336-1:2019 / DIN 3990-1 (c', c_gamma), ISO 21771 (geometry); seed 000, 5.1",
             {
-                "teeth_pinion": PropertySpec("1", min=5.0),
-                "teeth_wheel": PropertySpec("1", min=5.0),
-                "normal_module": PropertySpec("m", positive=True),
-                "pressure_angle": PropertySpec("rad", required=False, default=0.349065850398866, positive=True,
-                                               description="normal pressure angle of the basic rack"),
-                "helix_angle": PropertySpec("rad", required=False, default=0.0,
-                                            description="at the reference circle; > 0 right-hand pinion (ISO 21771)"),
-                "face_width": PropertySpec("m", positive=True),
+                "teeth_pinion": PropertySpec("1", min=5.0, integer=True),
+                "teeth_wheel": PropertySpec("1", min=5.0, integer=True),
+                "normal_module": PropertySpec("m", above=0.0),
+                "pressure_angle": PropertySpec("rad", required=False, default=0.349065850398866, above=0.0,
+                                               below=_HALF_PI,
+                                               description="normal pressure angle of the basic rack (0 to 90 deg)"),
+                "helix_angle": PropertySpec("rad", required=False, default=0.0, above=-_HALF_PI, below=_HALF_PI,
+                                            description="at the reference circle, |beta| < 90 deg; > 0 right-hand "
+                                                        "pinion (ISO 21771)"),
+                "face_width": PropertySpec("m", above=0.0),
                 "profile_shift_pinion": PropertySpec("1", required=False, default=0.0),
                 "profile_shift_wheel": PropertySpec("1", required=False, default=0.0),
                 "addendum_coefficient": PropertySpec("1", required=False, default=1.0, min=0.0,
                                                      description="h_aP / m_n of the basic rack (ISO 53: 1)"),
                 "dedendum_coefficient": PropertySpec("1", required=False, default=1.25, min=0.0,
                                                      description="h_fP / m_n of the basic rack (ISO 53 A: 1.25)"),
-                "slices": PropertySpec("1", required=False, default=100.0, min=1.0,
+                "slices": PropertySpec("1", required=False, default=100.0, min=1.0, integer=True,
                                        description="slices over the face width (seed 000, 5.1: 100)"),
                 "damping_ratio": PropertySpec("1", required=False, default=0.05, min=0.0,
                                               description="of the mesh: c = 2 zeta sqrt(c_gamma b m_red), m_red from "
                                                           "the polar inertias of the gear bodies"),
                 "damping": PropertySpec("N*s/m", required=False, default=None, min=0.0,
                                         description="mesh damping along the line of action, replaces damping_ratio"),
-                "pinion_inertia": PropertySpec("kg*m^2", required=False, default=None, min=0.0,
+                "pinion_inertia": PropertySpec("kg*m^2", required=False, default=None, above=0.0,
                                                description="polar inertia for m_red (default: the pinion body's)"),
-                "wheel_inertia": PropertySpec("kg*m^2", required=False, default=None, min=0.0,
+                "wheel_inertia": PropertySpec("kg*m^2", required=False, default=None, above=0.0,
                                               description="polar inertia for m_red (default: the wheel body's)"),
                 "backlash": PropertySpec("m", required=False, default=0.0, min=0.0,
                                          description="normal backlash j_bn at the initial pose (drive flanks touching)"),
@@ -366,10 +397,10 @@ FAMILIES: dict[str, FamilySpec] = {
                 "transmission_error": PropertySpec(("1", "m"), kind="table", required=False,
                                                    description="flank gap over the mesh phase (0..1), "
                                                                "subtracted from the approach"),
-                "youngs_modulus": PropertySpec("Pa", required=False, default=206e9, positive=True,
+                "youngs_modulus": PropertySpec("Pa", required=False, default=206e9, above=0.0,
                                                description="equivalent modulus 2 E1 E2 / (E1 + E2); c' scales with "
                                                            "E / 206 GPa"),
-                "blank_factor": PropertySpec("1", required=False, default=1.0, positive=True,
+                "blank_factor": PropertySpec("1", required=False, default=1.0, above=0.0,
                                              description="ISO 6336 C_R (1: solid gear blanks)"),
             },
             values=(("mesh_stiffness", "N/m", "stiffness of the loaded tooth pairs along the transverse line of action"),
@@ -394,22 +425,22 @@ FAMILIES: dict[str, FamilySpec] = {
                                         choices=("asynchronous", "pmsm", "pmsm_dq"),
                                         description="asynchronous or pmsm: the air-gap torque is the demand; "
                                                     "pmsm_dq: a dq PMSM under PI current control produces it"),
-                "pole_pairs": PropertySpec("1", min=1.0, description="pole pairs p (a whole number)"),
+                "pole_pairs": PropertySpec("1", min=1.0, integer=True, description="pole pairs p (a whole number)"),
                 "sense": PropertySpec("1", required=False, default=1.0,
                                       description="1 or -1: the motor axis is +z or -z of the stator marker (torque, "
                                                   "speed and angles count about it; a drive unit turned by 180 deg "
                                                   "drives about -z)"),
-                "rated_slip": PropertySpec("1", required=False, default=None, min=0.0,
-                                           description="asynchronous: slip at max_torque; the slip is proportional "
-                                                       "to the torque (linear part of the Kloss curve), "
-                                                       "f1 = p n / (1 - s)"),
+                "rated_slip": PropertySpec("1", required=False, default=None, min=0.0, below=1.0,
+                                           description="asynchronous: slip at max_torque, below 1; the slip is "
+                                                       "proportional to the torque (linear part of the Kloss "
+                                                       "curve), f1 = p n / (1 - s)"),
                 "control": PropertySpec(kind="choice", required=False, default="max_torque",
                                         choices=("max_torque", "prescribed", "speed"),
                                         description="torque demand: the characteristic, a torque over time, or a "
                                                     "PI speed controller limited by the characteristic"),
-                "max_torque": PropertySpec("N*m", required=False, default=None, positive=True,
+                "max_torque": PropertySpec("N*m", required=False, default=None, above=0.0,
                                            description="T_max of the characteristic min(T_max, P_max / omega)"),
-                "max_power": PropertySpec("W", required=False, default=None, positive=True,
+                "max_power": PropertySpec("W", required=False, default=None, above=0.0,
                                           description="P_max of the characteristic (default: no power limit)"),
                 "torque_curve": PropertySpec(("rad/s", "N*m"), kind="table", required=False,
                                              description="torque limit over |speed|, replaces max_torque and "
@@ -444,23 +475,23 @@ FAMILIES: dict[str, FamilySpec] = {
                 "em_damping": PropertySpec("N*m*s/rad", required=False, default=0.0, min=0.0,
                                            description="EM torsional damping on the deviation of the speed from "
                                                        "its lagged value"),
-                "em_corner_frequency": PropertySpec("Hz", required=False, default=1.0, positive=True,
+                "em_corner_frequency": PropertySpec("Hz", required=False, default=1.0, above=0.0,
                                                     description="corner frequency of the reference angle and speed; "
                                                                 "below it the EM coupling acts as an added inertia "
                                                                 "k / (2 pi f_c)^2 + c / (2 pi f_c)"),
                 "resistance": PropertySpec("ohm", required=False, default=None, min=0.0,
                                            description="pmsm_dq: stator phase resistance R"),
-                "inductance_d": PropertySpec("H", required=False, default=None, positive=True,
+                "inductance_d": PropertySpec("H", required=False, default=None, above=0.0,
                                              description="pmsm_dq: d-axis inductance L_d"),
-                "inductance_q": PropertySpec("H", required=False, default=None, positive=True,
+                "inductance_q": PropertySpec("H", required=False, default=None, above=0.0,
                                              description="pmsm_dq: q-axis inductance L_q"),
-                "pm_flux_linkage": PropertySpec("Wb", required=False, default=None, positive=True,
+                "pm_flux_linkage": PropertySpec("Wb", required=False, default=None, above=0.0,
                                                 description="pmsm_dq: magnet flux linkage psi_pm (amplitude-invariant "
                                                             "dq, T = 3/2 p psi_pm i_q at i_d = 0)"),
-                "current_bandwidth": PropertySpec("Hz", required=False, default=None, positive=True,
+                "current_bandwidth": PropertySpec("Hz", required=False, default=None, above=0.0,
                                                   description="pmsm_dq: closed-loop bandwidth f_bw of the current "
                                                               "controllers, K_p = 2 pi f_bw L, K_i = 2 pi f_bw R"),
-                "voltage_limit": PropertySpec("V", required=False, default=None, positive=True,
+                "voltage_limit": PropertySpec("V", required=False, default=None, above=0.0,
                                               description="pmsm_dq: limit of the dq voltage amplitude "
                                                           "sqrt(u_d^2 + u_q^2) (e.g. u_dc / sqrt 3; default none), "
                                                           "anti-windup by clamping"),
@@ -481,9 +512,10 @@ FAMILIES: dict[str, FamilySpec] = {
             "seed 000, 5.2 (spatially resolved linear force elements for each rubber wedge); "
             "modelkit/mbs/elements/wedge_coupling.py",
             {
-                "wedges": PropertySpec("1", min=3.0, description="number of wedges n, at the angles 2 pi k / n from "
-                                                                 "the flange markers' x axes"),
-                "radius": PropertySpec("m", positive=True, description="radius r of the wedge centres"),
+                "wedges": PropertySpec("1", min=3.0, integer=True,
+                                       description="number of wedges n, at the angles 2 pi k / n from the flange "
+                                                   "markers' x axes"),
+                "radius": PropertySpec("m", above=0.0, description="radius r of the wedge centres"),
                 "stiffness": PropertySpec(("N/m",) * 3, size=3, min=0.0,
                                           description="of one wedge: radial, tangential, axial (torsion n k_t r^2, "
                                                       "radial n (k_r + k_t) / 2, axial n k_a, tilt n k_a r^2 / 2)"),
@@ -525,7 +557,7 @@ FAMILIES: dict[str, FamilySpec] = {
                 "torque_curve": PropertySpec(("rad/s", "N*m"), kind="table",
                                              description="torque on the `to` flange over the slip (omega_from - "
                                                          "omega_to) >= 0, never falling; odd in the slip"),
-                "linear_slip": PropertySpec("rad/s", required=False, default=None, positive=True,
+                "linear_slip": PropertySpec("rad/s", required=False, default=None, above=0.0,
                                             description="below this slip the torque is linear through zero "
                                                         "(default: the curve's first positive slip)"),
                 "stiffness": PropertySpec(("N/m", "N/m", "N*m/rad"), size=3, required=False, default=(0.0,) * 3,
@@ -548,8 +580,8 @@ FAMILIES: dict[str, FamilySpec] = {
                                           description="residual imbalance U (g*mm allowed); replaces the grade"),
                 "balance_grade": PropertySpec("m/s", required=False, default=None, min=0.0,
                                               description="ISO 1940-1 balance grade G (e.g. 6.3 mm/s for G 6.3)"),
-                "rotor_mass": PropertySpec("kg", required=False, default=None, min=0.0),
-                "max_speed": PropertySpec("rad/s", required=False, default=None, positive=True,
+                "rotor_mass": PropertySpec("kg", required=False, default=None, above=0.0),
+                "max_speed": PropertySpec("rad/s", required=False, default=None, above=0.0,
                                           description="maximum service speed (rpm allowed)"),
                 "speed": PropertySpec(kind="choice", required=False, default="relative",
                                       choices=("relative", "absolute"),
@@ -570,29 +602,32 @@ FAMILIES: dict[str, FamilySpec] = {
             "Johnson, Contact Mechanics (1985) ch. 4 (Hertz); Kalker (1990) table E.3 (C11, C22); Polach, Veh. Syst. "
             "Dyn. 33 suppl. (1999) 728 and Wear 258 (2005) 992; modelkit/mbs/elements/wheel_rail.py",
             {
-                "rolling_radius": PropertySpec("m", positive=True, description="wheel rolling radius r0"),
+                "rolling_radius": PropertySpec("m", above=0.0, description="wheel rolling radius r0"),
                 "wheel_profile_radius": PropertySpec("m", required=False, default=None,
                                                      description="transverse radius of the tread at the contact "
                                                                  "(> 0 convex, < 0 hollow); default: straight tread"),
-                "rail_profile_radius": PropertySpec("m", required=False, default=0.3, positive=True,
+                "rail_profile_radius": PropertySpec("m", required=False, default=0.3, above=0.0,
                                                     description="transverse radius of the rail head (60E1 / UIC 60 "
                                                                 "crown: 300 mm)"),
-                "wheel_youngs_modulus": PropertySpec("Pa", required=False, default=210e9, positive=True),
-                "wheel_poisson_ratio": PropertySpec("1", required=False, default=0.3, min=0.0),
-                "rail_youngs_modulus": PropertySpec("Pa", required=False, default=210e9, positive=True),
-                "rail_poisson_ratio": PropertySpec("1", required=False, default=0.3, min=0.0),
-                "friction": PropertySpec("1", required=False, default=0.35, positive=True,
+                "wheel_youngs_modulus": PropertySpec("Pa", required=False, default=210e9, above=0.0),
+                "wheel_poisson_ratio": PropertySpec("1", required=False, default=0.3, min=0.0, below=0.5,
+                                                    description="[0, 0.5): Kalker's table"),
+                "rail_youngs_modulus": PropertySpec("Pa", required=False, default=210e9, above=0.0),
+                "rail_poisson_ratio": PropertySpec("1", required=False, default=0.3, min=0.0, below=0.5,
+                                                   description="[0, 0.5): Kalker's table"),
+                "friction": PropertySpec("1", required=False, default=0.35, above=0.0,
                                          description="friction coefficient mu_0 (dry rail 0.3-0.4)"),
-                "friction_limit_ratio": PropertySpec("1", required=False, default=1.0, positive=True,
-                                                     description="Polach's A = mu_inf / mu_0: mu = mu_0 ((1 - A) "
-                                                                 "exp(-B w) + A) over the slip speed w; 1: constant"),
+                "friction_limit_ratio": PropertySpec("1", required=False, default=1.0, above=0.0, max=1.0,
+                                                     description="Polach's A = mu_inf / mu_0 (<= 1): mu = mu_0 "
+                                                                 "((1 - A) exp(-B w) + A) over the slip speed w; 1: "
+                                                                 "constant"),
                 "friction_decay": PropertySpec("s/m", required=False, default=0.0, min=0.0,
                                                description="Polach's B, the decay of mu with the slip speed"),
-                "adhesion_reduction": PropertySpec("1", required=False, default=1.0, positive=True,
+                "adhesion_reduction": PropertySpec("1", required=False, default=1.0, above=0.0, max=1.0,
                                                    description="Polach's k_A (<= 1), reduces the initial slope"),
-                "slip_reduction": PropertySpec("1", required=False, default=1.0, positive=True,
+                "slip_reduction": PropertySpec("1", required=False, default=1.0, above=0.0,
                                                description="Polach's k_S (<= k_A), reduces the slope in the slip area"),
-                "min_speed": PropertySpec("m/s", required=False, default=0.1, positive=True,
+                "min_speed": PropertySpec("m/s", required=False, default=0.1, above=0.0,
                                           description="the rolling speed in the creepages is at least this "
                                                       "(regularised standstill: a viscous creep law below it)"),
                 "damping_ratio": PropertySpec("1", required=False, default=0.05, min=0.0,
@@ -608,6 +643,8 @@ FAMILIES: dict[str, FamilySpec] = {
                                                description="hertz: the irregularity averaged over the contact "
                                                            "length 2a, weighted by the Hertz line load 1 - u^2/a^2"),
             },
+            order=(PropertyOrder("slip_reduction", "adhesion_reduction", strict=False,
+                                 reason="Polach's k_S <= k_A"),),
             values=(("normal_force", "N", "normal contact force on the wheel"),
                     ("creep_force", "N", "longitudinal creep force on the wheel along the rail marker's x axis"),
                     ("creepage", "1", "longitudinal creepage: slip velocity along x over the rolling speed"),
@@ -625,11 +662,11 @@ FAMILIES: dict[str, FamilySpec] = {
                 "davis_b": PropertySpec("N*s/m", required=False, default=0.0, min=0.0, description="B of B v"),
                 "davis_c": PropertySpec("N*s^2/m^2", required=False, default=0.0, min=0.0,
                                         description="C of C v^2 (aerodynamic)"),
-                "smoothing_speed": PropertySpec("m/s", required=False, default=0.01, positive=True,
+                "smoothing_speed": PropertySpec("m/s", required=False, default=0.01, above=0.0,
                                                 description="sgn(v) regularised as tanh(v / smoothing_speed)"),
                 "gradient": PropertySpec("permille", required=False, default=0.0,
                                          description="track gradient, > 0 uphill towards +x"),
-                "mass": PropertySpec("kg", required=False, default=None, positive=True,
+                "mass": PropertySpec("kg", required=False, default=None, above=0.0,
                                      description="train mass of the grade resistance (default: the `to` body's)"),
             },
             values=(("resistance", "N", "total resistance, > 0 against motion towards +x"),
