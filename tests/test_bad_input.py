@@ -199,6 +199,25 @@ def test_bad_input_names_file_and_line_and_exits_2(tmp_path: Path, case: tuple) 
     assert _documents(kit) == before  # nothing written to the index
 
 
+def test_element_refused_at_assembly_names_its_place(tmp_path: Path) -> None:
+    """A family that refuses a combination of properties only when the run assembles the model
+    (here an open air-spring pipe without any loss) names the element's line in its implementation;
+    the run writes no result and records no run."""
+    kit = write_kit(tmp_path / "kit", BASE_KIT)
+    impl = kit / SPRING_IMPL
+    impl.write_text(impl.read_text().replace(SPRING_ELEMENT, _family(
+        "air_spring", AIR_BAG.replace("pipe_diameter: 0", "pipe_diameter: 20 mm"))))
+    result = Cli(kit)("run", "scenarios/sc.yaml", "--t-end", "1 ms", "-o", "refused.h5")
+    assert result.exit_code == 2, result.stdout + result.stderr
+    first = result.stderr.strip().splitlines()[0]
+    assert first == (f"error: {SPRING_IMPL}:{_line_of(impl, 'spring:')}: element 'st.pair.s.spring': an open pipe "
+                     "needs a pipe_length or a loss_coefficient (else it has no loss)"), first
+    assert "Traceback" not in result.stderr + result.stdout
+    assert not (kit / "refused.h5").exists()
+    with sqlite3.connect(kit / ".modelkit" / "index.db") as db:
+        assert db.execute("select count(*) from runs").fetchone() == (0,)
+
+
 def test_missing_scenario_file(cli: Cli) -> None:
     result = cli("resolve", "scenarios/nope.yaml")
     assert result.exit_code == 2

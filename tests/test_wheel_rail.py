@@ -392,6 +392,7 @@ def contact_system(**given):
 
 @pytest.mark.parametrize("given, message", [
     ({"wheel_profile_radius": -0.2}, "the profiles conform"),
+    ({"wheel_profile_radius": 0.0}, "must not be 0: leave it out for a straight tread"),
     ({"adhesion_reduction": 0.5, "slip_reduction": 0.8}, "0 < k_S <= k_A <= 1"),
     ({"irregularity": ((0.0, 0.0), (1.0, 1e-4), (1.0, 2e-4))}, "strictly increasing positions"),
     ({"rolling_radius": 0.0}, "rolling radius must be positive"),

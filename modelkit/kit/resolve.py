@@ -602,7 +602,8 @@ class Resolver:
                 path = _join(node.path, name)
                 props = self._properties(spec, element.parameters, impl, ("elements", name), node.scope,
                                          f"element '{path}'")
-                elements.append(sysm.Element(path, spec.name, ends[0], ends[1], props, spec.internal_states))
+                elements.append(sysm.Element(path, spec.name, ends[0], ends[1], props, spec.internal_states,
+                                             impl.where("elements", name)))
         return elements
 
     def marker_pose(self, path: str) -> tuple[np.ndarray, np.ndarray]:
@@ -631,7 +632,7 @@ class Resolver:
                          if exc.reference else None)
             props = self._properties(spec, exc.parameters, self.loadcase, ("excitations", name), self.root.scope,
                                      f"excitation '{name}'")
-            result.append(sysm.Excitation(name, spec.name, marker, reference, props))
+            result.append(sysm.Excitation(name, spec.name, marker, reference, props, self.loadcase.where("excitations", name)))
         return result
 
     def _value_channel(self, name: str, op, elements: list[sysm.Element]) -> sysm.Operating:
@@ -802,6 +803,8 @@ def system_sha256(system: sysm.System) -> str:
     data.pop("kit_root")
     data.pop("analysis")  # the linear analyses read the system; the time-domain run does not depend on them
     data["parameters"] = [(p["path"], p["value"]) for p in data["parameters"]]
+    for item in data["elements"] + data["excitations"]:
+        item.pop("where")
 
     def strip_sources(tree: list) -> list:
         return [{k: (strip_sources(v) if k == "children" else v) for k, v in n.items() if k != "implementation_source"}

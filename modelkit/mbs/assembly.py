@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from modelkit.kit.errors import KitError
+from modelkit.kit.errors import KitError, Where
 from modelkit.mbs import excitations as exc_module
 from modelkit.mbs import prescribed
 from modelkit.mbs.elements import (air_spring, ball_bearing, bushing, elastomer_bushing, gear_mesh, imbalance,
@@ -175,10 +175,10 @@ class Assembly:
         return cols
 
 
-def _unit(v: tuple[float, ...], what: str) -> list[float]:
+def _unit(v: tuple[float, ...], what: str, where: Where | None) -> list[float]:
     n = float(np.linalg.norm(v))
     if n == 0.0:
-        raise KitError(f"{what}: direction must not be zero")
+        raise KitError(f"{what}: direction must not be zero", where)
     return [x / n for x in v]
 
 
@@ -192,7 +192,7 @@ def _check_imbalance_markers(e, system: System, flexible: dict) -> None:
     for path in markers:
         if marker_body[path] in flexible:
             raise KitError(f"element '{e.path}': marker '{path}' is on the flexible body '{marker_body[path]}'; "
-                           "an imbalance needs its rotor (and a relative speed's stator) on rigid bodies")
+                           "an imbalance needs its rotor (and a relative speed's stator) on rigid bodies", e.where)
 
 
 def _symmetric_rows(j1: np.ndarray) -> np.ndarray:
@@ -277,9 +277,11 @@ def driven_bodies(system: System) -> dict[str, object]:
             continue
         body = marker_body[x.marker]
         if body == "ground" or body in fixed:
-            raise KitError(f"excitation '{x.path}' drives marker '{x.marker}' on a fixed body; drive a free body")
+            raise KitError(f"excitation '{x.path}' drives marker '{x.marker}' on a fixed body; drive a free body",
+                           x.where)
         if body in driven:
-            raise KitError(f"body '{body}' is driven twice (excitations '{driven[body].path}' and '{x.path}')")
+            raise KitError(f"body '{body}' is driven twice (excitations '{driven[body].path}' and '{x.path}')",
+                           x.where)
         driven[body] = x
     return driven
 
@@ -406,7 +408,8 @@ def assemble(system: System, load_flexible: Callable | None = None) -> Assembly:
     for e in system.elements:
         i, j = marker_index[e.marker_from], marker_index[e.marker_to]
         if e.family not in SIMULATED:
-            raise KitError(f"element '{e.path}' is of family '{e.family}', which this version cannot simulate yet")
+            raise KitError(f"element '{e.path}' is of family '{e.family}', which this version cannot simulate yet",
+                           e.where)
         if e.family == "imbalance":
             _check_imbalance_markers(e, system, flexible)
         try:
@@ -423,7 +426,7 @@ def assemble(system: System, load_flexible: Callable | None = None) -> Assembly:
                 group, params = _pack(e.family, e.properties,
                                       float(np.linalg.norm(marker_global[j] - marker_global[i])), tables)
         except ValueError as exc:
-            raise KitError(f"element '{e.path}': {exc}") from None
+            raise KitError(f"element '{e.path}': {exc}", e.where) from None
         g = groups[group]
         g["from"].append(i)
         g["to"].append(j)
@@ -464,13 +467,13 @@ def assemble(system: System, load_flexible: Callable | None = None) -> Assembly:
         if x.family in DRIVES:
             continue
         if x.family not in ("force", "torque"):
-            raise KitError(f"{what} is of family '{x.family}', which this version cannot simulate yet")
+            raise KitError(f"{what} is of family '{x.family}', which this version cannot simulate yet", x.where)
         if p["waveform"] == "table" and "table" not in p:
-            raise KitError(f"{what}: waveform 'table' needs the property 'table'")
+            raise KitError(f"{what}: waveform 'table' needs the property 'table'", x.where)
         start, count = tables.add(p.get("table"))
         exc_marker.append(marker_index[x.marker])
         exc_reference.append(marker_index[x.reference] if x.reference else -1)
-        exc_params.append([*_unit(p["direction"], what), exc_module.WAVEFORMS[p["waveform"]], p["amplitude"],
+        exc_params.append([*_unit(p["direction"], what, x.where), exc_module.WAVEFORMS[p["waveform"]], p["amplitude"],
                            p["offset"], p["frequency"], p["sweep_rate"], p["phase"], exc_module.FRAMES[p["frame"]],
                            start, count, 1.0 if x.family == "torque" else 0.0, p["ramp_time"]])
         exc_paths.append(x.path)
@@ -487,15 +490,15 @@ def assemble(system: System, load_flexible: Callable | None = None) -> Assembly:
                 rows = ((0.0, 0.0), (ramp, speed)) if ramp > 0 else ((0.0, speed), (1.0, speed))
             start, count = tables.add(rows)
             angle_start, _ = tables.add(prescribed.angle_table(list(rows)))
-            kin_params.append([prescribed.ROTATION, *_unit(p["axis"], f"excitation '{x.path}'"), *pivots[b.path], *c0,
-                               start, count, angle_start, 0.0, 0.0, 0.0, 0.0])
+            kin_params.append([prescribed.ROTATION, *_unit(p["axis"], f"excitation '{x.path}'", x.where),
+                               *pivots[b.path], *c0, start, count, angle_start, 0.0, 0.0, 0.0, 0.0])
         else:
             start, count = tables.add(p.get("table"))
             if p["waveform"] == "table" and count == 0:
-                raise KitError(f"excitation '{x.path}': waveform 'table' needs the property 'table'")
+                raise KitError(f"excitation '{x.path}': waveform 'table' needs the property 'table'", x.where)
             waveform = prescribed.TABLE if p["waveform"] == "table" else prescribed.HARMONIC
-            kin_params.append([prescribed.TRANSLATION, *_unit(p["direction"], f"excitation '{x.path}'"), 0.0, 0.0, 0.0,
-                               *c0, start, count, 0.0, waveform, p["amplitude"], p["frequency"], 0.0])
+            kin_params.append([prescribed.TRANSLATION, *_unit(p["direction"], f"excitation '{x.path}'", x.where),
+                               0.0, 0.0, 0.0, *c0, start, count, 0.0, waveform, p["amplitude"], p["frequency"], 0.0])
         kin_rot0.append(r0)
     flex = _flexible_arrays(free, flexible, node_rows, index, node_row0)
     model = Model(

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from modelkit.kit.errors import Where
+
 Vec3 = tuple[float, float, float]
 Mat3 = tuple[Vec3, Vec3, Vec3]
 PropertyValue = float | tuple[float, ...] | tuple[tuple[float, ...], ...] | str
@@ -57,6 +59,8 @@ class Element:
     marker_to: str
     properties: dict[str, PropertyValue]
     internal_states: int = 0
+    where: Where | None = None  # its place in the kit (implementation file), for messages
+
 
 
 @dataclass(frozen=True)
@@ -66,6 +70,7 @@ class Excitation:
     marker: str
     reference: str | None
     properties: dict[str, PropertyValue]
+    where: Where | None = None  # its place in the kit (loadcase file), for messages
 
 
 @dataclass(frozen=True)

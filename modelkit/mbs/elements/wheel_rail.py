@@ -149,6 +149,8 @@ def contact(rolling_radius: float, wheel_profile_radius: float | None, rail_prof
         raise ValueError("the rolling radius must be positive")
     if rail_profile_radius <= 0.0:
         raise ValueError("the rail profile radius must be positive (a convex rail head)")
+    if wheel_profile_radius == 0.0:
+        raise ValueError("the wheel profile radius must not be 0: leave it out for a straight tread")
     inv_x = 1.0 / rolling_radius
     inv_y = (0.0 if wheel_profile_radius is None else 1.0 / wheel_profile_radius) + 1.0 / rail_profile_radius
     if inv_y <= 0.0:
