@@ -35,7 +35,8 @@ OPTIONS = Options()
 
 
 def reports_kit_errors(command: Callable[..., Any]) -> Callable[..., Any]:
-    """Turn a KitError into its one-line message(s) on stderr and exit code 2 (traceback with --debug)."""
+    """Turn a KitError, or an OSError of a file the command reads or writes, into its one-line
+    message(s) on stderr and exit code 2 (traceback with --debug)."""
 
     @functools.wraps(command)
     def guarded(*args: Any, **kwargs: Any) -> Any:
@@ -47,6 +48,11 @@ def reports_kit_errors(command: Callable[..., Any]) -> Callable[..., Any]:
             for error in exc.errors if isinstance(exc, KitErrors) else [exc]:
                 views.error(str(error))
             raise typer.Exit(exc.exit_code) from None
+        except OSError as exc:  # a file or folder that cannot be read or written
+            if OPTIONS.debug:
+                traceback.print_exc()
+            views.error(f"{exc.filename}: {exc.strerror}" if exc.filename else str(exc))
+            raise typer.Exit(KitError.exit_code) from None
 
     return guarded
 
@@ -144,8 +150,11 @@ def run(
     """Run a scenario in the time domain and write its HDF5 result (exit 1 when the solver fails)."""
     from modelkit.kit.resolve import scenario_entry
     from modelkit.kit.units import option_to_si
+    from modelkit.output_files import RESULT, checked_output
     from modelkit.simulate import prepare, run_scenario
 
+    if output is not None:
+        checked_output(output, "-o", RESULT)
     kit_dir = kit_folder(scenario, kit)
     kit_obj, engine, _ = _open(kit_dir, scenario)
     end = option_to_si("--t-end", t_end, "s") if t_end is not None else None
@@ -204,8 +213,11 @@ def results(result: Annotated[Path, typer.Argument(help="Result file (.h5).")]) 
 def report(result: Annotated[Path, typer.Argument(help="Result file (.h5).")],
            output: Annotated[Optional[Path], typer.Option("-o", "--output", help="HTML page (default: next to the result).")] = None) -> None:
     """Write an HTML page with the standard plots of a run (speeds, order maps, RMS shares, forces)."""
+    from modelkit.output_files import checked_output
     from modelkit.post.report import write_report
 
+    if output is not None:
+        checked_output(output, "-o", (".html",))
     views.console.print(f"wrote {write_report(result, output)}")
 
 

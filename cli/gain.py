@@ -20,12 +20,13 @@ def gain(
 ) -> None:
     """Amplitude gain |sum_j H_output,j| over frequency (equal forces at all inputs, in phase; seed 003 Fig. 3)."""
     from modelkit.linear.gain import variant_gains
+    from modelkit.output_files import PLOT, checked_output
     from modelkit_cli.app import _open, kit_folder
 
     first = scenarios[0]
     kit_dir = kit_folder(first, kit)
     kit_obj, _, _ = _open(kit_dir)
-    plot = out or kit_obj.root / "results" / f"{Path(first).stem}.gain.png"
+    plot = checked_output(out, "--out", PLOT) if out else kit_obj.root / "results" / f"{Path(first).stem}.gain.png"
     curves = variant_gains(kit_obj, scenarios, output, plot)
     rows = []
     for name, g in curves.gains.items():

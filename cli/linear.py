@@ -49,6 +49,10 @@ def frf(
 ) -> None:
     """Frequency response of a scenario's analysis inputs to its outputs: HDF5 /frf and Bode PNGs."""
     from modelkit.linear.study import Changes, frequency_response, write_frequency_response
+    from modelkit.output_files import RESULT, checked_output
+
+    if out is not None:
+        checked_output(out, "--out", RESULT)
 
     model, kit_obj = _model(scenario, Changes(input_, output, at, fmin, fmax, df, method), impl, set_, result, kit)
     response = frequency_response(model)
@@ -78,6 +82,9 @@ def linearize(
     """Linearise a scenario about its operating point and export A, B, C, D with the names."""
     from modelkit.linear.frequency_response import export_state_space
     from modelkit.linear.study import Changes
+    from modelkit.output_files import checked_output
+
+    checked_output(export, "--export", (".mat", ".npz"))
 
     model, _ = _model(scenario, Changes(input_, output, at), impl, set_, result, kit)
     path = export_state_space(model.linear, export)

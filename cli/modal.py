@@ -32,6 +32,7 @@ def modal(
     from modelkit.linear.modal_analysis import mode_table
     from modelkit.linear.modal_study import modal_study, with_operating_point
     from modelkit.linear.modes_file import read_modes
+    from modelkit.output_files import RESULT, checked_output
     from modelkit.simulate import prepare
     from modelkit_cli.app import _open, kit_folder
 
@@ -39,7 +40,7 @@ def modal(
     kit_obj, _, _ = _open(kit_dir)
     fmax_hz = option_to_si("--fmax", fmax, "Hz") if fmax is not None else None
     system = with_operating_point(prepare(kit_obj, scenario_entry(kit_obj, scenario), impl, set_), at)
-    output = out or kit_obj.root / "results" / f"{system.scenario}.modes.h5"
+    output = checked_output(out, "--out", RESULT) if out else kit_obj.root / "results" / f"{system.scenario}.modes.h5"
     with views.console.status("linearising and solving the eigenproblem"):
         study = modal_study(system, output, fmax_hz, coupling, markers, sensitivity, compare,
                             kit_obj.root / "results" / f"{system.scenario}.h5")

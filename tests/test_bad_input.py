@@ -218,6 +218,26 @@ def test_element_refused_at_assembly_names_its_place(tmp_path: Path) -> None:
         assert db.execute("select count(*) from runs").fetchone() == (0,)
 
 
+def test_run_output_is_checked_before_the_run(tmp_path: Path) -> None:
+    """-o naming a kit document (or any file that is not HDF5) would overwrite it with the result."""
+    kit = write_kit(tmp_path / "kit", BASE_KIT)
+    scenario = kit / "scenarios/sc.yaml"
+    before = scenario.read_text()
+    result = Cli(kit)("run", "scenarios/sc.yaml", "--t-end", "1 ms", "-o", "scenarios/sc.yaml")
+    assert result.exit_code == 2, result.stdout + result.stderr
+    assert result.stderr.strip() == "error: -o scenarios/sc.yaml: the file must end in .h5 or .hdf5"
+    assert scenario.read_text() == before
+    assert not (kit / ".modelkit").exists()  # refused before the kit is opened: no run recorded
+
+
+def test_a_folder_named_like_a_document_is_not_read(tmp_path: Path) -> None:
+    kit = write_kit(tmp_path / "kit", BASE_KIT)
+    (kit / "scenarios/drafts.yaml").mkdir()
+    result = Cli(kit)("list", "scenarios")
+    assert result.exit_code == 0, result.stdout + result.stderr
+    assert "sc" in result.stdout and "drafts" not in result.stdout
+
+
 def test_missing_scenario_file(cli: Cli) -> None:
     result = cli("resolve", "scenarios/nope.yaml")
     assert result.exit_code == 2

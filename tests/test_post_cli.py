@@ -132,12 +132,55 @@ def test_compare_reports_the_speed_shift_of_a_stretched_measurement(run: Path, t
     (["spectrum", "sensors/housing/acceleration:w"], "unknown direction 'w'"),
     (["orders", "housing.acceleration.z", "--order", "mesh1"], "unknown order 'mesh1' (did you mean 'mesh_1'?)"),
     (["octave", "housing.acceleration.z", "--weighting", "B"], "weighting"),
+    (["octave", "housing.acceleration.z", "--fraction", "0"], "--fraction must be greater than 0, not 0"),
+    (["spectrogram", "housing.acceleration.z", "--f-max", "-10"], "--f-max must be greater than 0, not -10"),
+    (["campbell", "housing.acceleration.z", "--f-max", "0"], "--f-max must be greater than 0, not 0"),
+    (["vkf", "housing.acceleration.z", "--order", "mesh_1", "--bin", "0"], "--bin must be greater than 0, not 0"),
+    (["orders", "housing.acceleration.z", "--max-order", "0"], "--max-order must be greater than 0, not 0"),
+    (["orders", "housing.acceleration.z", "--order", "mesh_1", "--order", "mesh_1"], "orders named twice: mesh_1"),
+    (["contributions", "forces/unit.mount_lower.bushing/force:z", "forces/unit.mount_lower.bushing/force:z"],
+     "force channels named twice: forces/unit.mount_lower.bushing/force:z"),
 ])
 def test_bad_channels_and_options_exit_2_with_one_line(run: Path, args: list[str], message: str) -> None:
     result = CliRunner().invoke(app, ["post", args[0], str(run), *args[1:]])
     assert result.exit_code == 2, result.output
     assert message in result.output
     assert result.output.count("error:") == 1
+
+
+@pytest.mark.parametrize("command, option, message", [
+    (["post", "spectrum", "{run}", "housing.acceleration.z", "--csv", "{run}"], "--csv", "the file must end in .csv"),
+    (["post", "spectrum", "{run}", "housing.acceleration.z", "--plot", "{run}/x.png"], "--plot", "is not a folder"),
+    (["post", "spectrum", "{run}", "housing.acceleration.z", "--plot", "{tmp}"], "--plot", "must end in .png"),
+    (["report", "{run}", "-o", "{run}"], "-o", "the file must end in .html"),
+])
+def test_outputs_that_would_overwrite_an_input_or_fail_are_refused_first(run: Path, tmp_path: Path, command: list[str],
+                                                                         option: str, message: str) -> None:
+    """A wrong suffix (the result named as the CSV or the page), a file under a file, a folder: one
+    line naming the option, exit 2, before anything is written; the result file is untouched."""
+    before = run.read_bytes()
+    args = [a.format(run=run, tmp=tmp_path) for a in command]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2, result.output
+    lines = [line for line in result.output.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith(f"error: {option} ") and message in lines[0], result.output
+    assert run.read_bytes() == before
+    assert not list(tmp_path.iterdir())
+
+
+def test_a_post_group_is_replaced_only_when_its_successor_is_complete(run: Path, tmp_path: Path) -> None:
+    result_file = tmp_path / "runup.h5"
+    shutil.copy(run, result_file)
+    args = ["orders", str(result_file), "housing.acceleration.z", "--order", "mesh_1", "--revolutions", "2",
+            "--plot", str(tmp_path / "o.png"), "--csv", str(tmp_path / "o.csv")]
+    assert post(*args).exit_code == 0
+    with open_result(result_file) as r:
+        kept = r["post/orders/housing.acceleration.z/mesh_1"].data.copy()
+    assert post(*args).exit_code == 0  # written again: the same group, nothing left beside it
+    with open_result(result_file) as r:
+        groups = {p.split("/")[2] for p, *_ in r.channels() if p.startswith("post/orders/")}
+        assert groups == {"housing.acceleration.z"}
+        np.testing.assert_array_equal(r["post/orders/housing.acceleration.z/mesh_1"].data, kept)
 
 
 def test_report_writes_a_page_with_its_figures(run: Path, tmp_path: Path) -> None:

@@ -112,7 +112,7 @@ def document_files(root: Path) -> tuple[list[DocumentFile], list[KitError]]:
         folder = root / folder_name
         if folder.is_dir():
             for path in sorted(folder.glob("*.yaml")):
-                if _visible(path):
+                if _visible(path) and path.is_file():  # a folder named x.yaml is not a document
                     files.append(DocumentFile(kind, path.stem, path))
     return files, problems
 

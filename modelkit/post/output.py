@@ -38,14 +38,18 @@ def write_group(result: Path, tool: str, label: str, columns: list[Column], attr
     """Write the columns to `/post/<tool>/<label>` of the HDF5 file `result` (replaced if present);
     returns the group path."""
     group = f"post/{tool}/{label}"
+    written = f"{group}.being_written"  # the old group stays until the new one is complete
     with h5py.File(result, "a") as f:
-        if group in f:
-            del f[group]
-        g = f.create_group(group)
+        if written in f:
+            del f[written]
+        g = f.create_group(written)
         for c in columns:
             d = g.create_dataset(c.name, data=np.asarray(c.values))
             d.attrs["unit"] = c.unit
             d.attrs["frame"] = ""
         for key, value in (attributes or {}).items():
             g.attrs[key] = value
+        if group in f:
+            del f[group]
+        f.move(written, group)
     return group

@@ -13,6 +13,7 @@ import numpy as np
 from scipy.signal import find_peaks
 
 from modelkit.kit.errors import KitError, Where
+from modelkit.output_files import PLOT, checked_output
 from modelkit.post import bands as band_tools
 from modelkit.post import compare as compare_tools
 from modelkit.post import orders as order_tools
@@ -40,6 +41,10 @@ def _label(spec: str) -> str:
 
 
 def _outputs(result: Path, tool: str, spec: str, plot: Path | None, csv: Path | None) -> tuple[Path, Path, str]:
+    if plot is not None:
+        checked_output(plot, "--plot", PLOT)
+    if csv is not None:
+        checked_output(csv, "--csv", (".csv",))
     stem = result.with_suffix("")
     label = _label(spec)
     return (plot or Path(f"{stem}.{tool}.{label}.png"), csv or Path(f"{stem}.{tool}.{label}.csv"), label)
@@ -54,6 +59,20 @@ def _window(signal: Signal, start_s: float | None, stop_s: float | None, where: 
         return spectra.time_slice(signal, t0, t1)
     except ValueError as exc:
         raise KitError(str(exc), Where(where)) from None
+
+
+def _positive(result: Path, **options: float | None) -> None:
+    """A KitError on the result file for an option (given as name=value) that must exceed zero."""
+    for name, value in options.items():
+        if value is not None and not value > 0:
+            raise KitError(f"--{name.replace('_', '-')} must be greater than 0, not {value:g}", Where(result))
+
+
+def _distinct(result: Path, what: str, names: Sequence[str]) -> None:
+    """A KitError on the result file when a name is given twice (its columns would clash)."""
+    twice = sorted({n for n in names if list(names).count(n) > 1})
+    if twice:
+        raise KitError(f"{what} named twice: {', '.join(twice)}", Where(result))
 
 
 def _level_reference(unit: str) -> band_tools.Reference:
@@ -114,10 +133,11 @@ def spectrum(result: Path, channel: str, start_s: float | None = None, stop_s: f
 def spectrogram(result: Path, channel: str, segment_s: float = 0.1, convention: str = "peak",
                 plot: Path | None = None, csv: Path | None = None, f_max_hz: float | None = None) -> Written:
     """Short-time spectra over time, as a colour map in dB."""
+    _positive(result, segment=segment_s, f_max=f_max_hz)
     signal = load_signal(result, channel)
     g = _checked(lambda: spectra.spectrogram(signal, segment_s, convention), result)
     ref = _level_reference(g.unit)
-    keep = g.frequency <= (f_max_hz or g.frequency[-1])
+    keep = g.frequency <= (g.frequency[-1] if f_max_hz is None else f_max_hz)
     level = 20 * np.log10(np.maximum(g.values[keep], 1e-30) / ref.value)
     plot, csv, label = _outputs(result, "spectrogram", channel, plot, csv)
     map_plot(plot, Column("time", g.times, "s"), Column("frequency", g.frequency[keep], "Hz"), level,
@@ -134,9 +154,10 @@ def octave(result: Path, channel: str, fraction: int = 3, weighting: str = "Z", 
            stop_s: float | None = None, segment_s: float = 0.1, f_min_hz: float = 20.0, f_max_hz: float | None = None,
            plot: Path | None = None, csv: Path | None = None) -> Written:
     """Octave or 1/3-octave band levels (IEC 61260-1, base 10) with A, C or Z weighting (IEC 61672-1)."""
+    _positive(result, fraction=fraction, segment=segment_s, f_max=f_max_hz)
     signal = _window(load_signal(result, channel), start_s, stop_s, result)
     # default: the band one band-width below the Nyquist frequency, whose upper edge fits under it
-    top = f_max_hz or 0.5 * signal.rate / 10 ** (0.3 / fraction)
+    top = 0.5 * signal.rate / 10 ** (0.3 / fraction) if f_max_hz is None else f_max_hz
     band_set = _checked(lambda: band_tools.bands(fraction, f_min_hz, top), result)
     levels = _checked(lambda: band_tools.signal_band_levels(signal, band_set, segment_s, weighting), result)
     plot, csv, label = _outputs(result, f"octave{fraction}{weighting}", channel, plot, csv)
@@ -174,11 +195,13 @@ def orders(result: Path, channel: str, names: list[str] = (), revolutions: float
            max_order: float | None = None, plot: Path | None = None, csv: Path | None = None) -> Written:
     """Computed order tracking: the order map of a channel over the reference speed (dB) with the
     named orders marked, and the cuts of the named orders over speed."""
+    _positive(result, revolutions=revolutions, max_order=max_order)
+    _distinct(result, "orders", names)
     signal = load_signal(result, channel)
     chosen, speeds = _orders(result, list(names))
     reference = chosen[0].reference
     same = [o for o in chosen if o.reference == reference]
-    top = max_order or 1.25 * max(o.order for o in same)
+    top = 1.25 * max(o.order for o in same) if max_order is None else max_order
     angle = _checked(lambda: order_tools.resample_to_angle(signal, speeds[reference], top), result)
     omap = _checked(lambda: order_tools.order_map(angle, revolutions, convention=convention), result)
     cuts = _checked(lambda: order_tools.order_cuts(angle, same, revolutions, convention=convention), result)
@@ -232,6 +255,7 @@ def vkf(result: Path, channel: str, names: list[str] = (), bandwidth_hz: float =
     """Vold-Kalman order extraction of several orders at once: their envelopes over the reference
     speed and the RMS of each share and of the rest of the signal per speed bin (seed 000, Fig. 3),
     over a time window (e.g. after the start-up transient of a run from rest)."""
+    _positive(result, bandwidth=bandwidth_hz, bin=bin_rpm)
     signal = _window(load_signal(result, channel), start_s, stop_s, result)
     chosen, speeds = _orders(result, list(names))
     speeds = {name: _window(s, signal.time[0], signal.time[-1], result) for name, s in speeds.items()}
@@ -281,13 +305,14 @@ def campbell(result: Path, channel: str, names: list[str] = (), segment_s: float
     """Spectra over the reference speed (a colour map in dB, the waterfall of a run-up) with the
     named order lines f = k n / 60 and, when given, natural frequencies (horizontal lines) with
     their crossings with the orders marked in the summary."""
+    _positive(result, segment=segment_s, f_max=f_max_hz)
     signal = load_signal(result, channel)
     chosen, speeds = _orders(result, list(names))
     reference = chosen[0].reference
     g = _checked(lambda: spectra.spectrogram(signal, segment_s, "peak"), result)
     ref = _level_reference(g.unit)
     n_rpm = np.interp(g.times, speeds[reference].time, np.abs(speeds[reference].values)) * RPM_PER_RAD_S
-    keep = g.frequency <= (f_max_hz or g.frequency[-1])
+    keep = g.frequency <= (g.frequency[-1] if f_max_hz is None else f_max_hz)
     order = np.argsort(n_rpm, kind="stable")
     level = 20 * np.log10(np.maximum(g.values[keep][:, order], 1e-30) / ref.value)
     lines = []
@@ -339,8 +364,10 @@ def contributions(result: Path, forces: list[str], resolution_hz: float = 2.0, f
     seed 002), as grouped bars, and each force's share of the whole."""
     if len(forces) < 2:
         raise KitError("contributions need at least two force channels", Where(result))
+    _distinct(result, "force channels", forces)
+    _positive(result, resolution=resolution_hz, f_max=f_max_hz)
     signals = [load_signal(result, c) for c in forces]
-    top = f_max_hz or 0.5 * signals[0].rate / 10 ** 0.1
+    top = 0.5 * signals[0].rate / 10 ** 0.1 if f_max_hz is None else f_max_hz
     shares = _checked(lambda: transfer_tools.force_band_shares(signals, resolution_hz=resolution_hz,
                                                                f_min_hz=f_min_hz, f_max_hz=top), result)
     plot, csv, label = _outputs(result, "contributions", f"{len(forces)}_forces", plot, csv)
