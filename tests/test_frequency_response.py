@@ -212,6 +212,28 @@ def test_bad_analysis_names_the_scenario_line_and_exits_2(kit: Path, case: tuple
     assert not (kit / "results").exists()  # nothing written
 
 
+@pytest.mark.parametrize("options, message", [
+    (["--fmin", "5 Hz", "--fmax", "1 Hz"], "--fmin, --fmax, --df: the frequencies need 0 <= fmin < fmax"),
+    (["--df", "0 Hz"], "--fmin, --fmax, --df: the frequencies need 0 <= fmin < fmax and df > 0"),
+])
+def test_bad_frequency_options_name_the_options_and_exit_2(kit: Path, options: list[str], message: str) -> None:
+    result = Cli(kit)("frf", "chain2", *options)
+    assert result.exit_code == 2, result.stdout + result.stderr
+    assert result.stderr.strip().splitlines()[0].startswith(f"error: {message}"), result.stderr
+    assert not (kit / "results").exists()
+
+
+def test_a_grid_on_which_the_model_is_singular_exits_2(kit: Path) -> None:
+    """The chain without its ground spring moves freely: its dynamic stiffness is singular at 0 Hz."""
+    path = kit / "models" / "chain2.yaml"
+    text = path.read_text()
+    result = Cli(kit)("frf", "chain2", "--fmin", "0 Hz", "--set", "s1.k=0", "--set", "s1.c=0")
+    assert result.exit_code == 2, result.stdout + result.stderr
+    assert "the dynamic stiffness is singular on the grid 0 .." in result.stderr, result.stderr
+    assert "Traceback" not in result.stderr and path.read_text() == text
+    assert not (kit / "results").exists()
+
+
 def test_scenario_without_analysis_channels_exits_2(kit: Path) -> None:
     (kit / "scenarios" / "plain.yaml").write_text("kind: scenario\nschema: 1\nmodel: chain2\nloadcase: free\n"
                                                  "solver: {t_end: 0.1 s}\n")

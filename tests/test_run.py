@@ -89,6 +89,16 @@ def test_bad_run_options_exit_2(cli: Cli) -> None:
     assert bad.exit_code == 2 and "--solver must be" in bad.stderr
 
 
+def test_results_of_a_file_without_time_exit_2(cli: Cli, kit_dir: Path) -> None:
+    import h5py
+
+    with h5py.File(kit_dir / "modes.h5", "w") as f:
+        f.attrs["kind"] = "modes"
+    listed = cli("results", "modes.h5")
+    assert listed.exit_code == 2
+    assert listed.stderr.strip() == "error: modes.h5: not a time-domain result (no /time; a modes file)"
+
+
 def test_ctrl_c_leaves_a_readable_partial_file(kit_dir: Path) -> None:
     modelkit = Path(sys.executable).with_name("modelkit")
     # a short run first, so that the kernels are compiled and cached: Ctrl-C during numba's

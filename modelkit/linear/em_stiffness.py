@@ -134,6 +134,8 @@ def em_stiffness_by_frf(system: System, motor: str, impulse: str, resolution: fl
     operating point (speed, torque) and the impulse excitation `impulse`; `resolution` (Hz) is the
     coarsest frequency step accepted. Two time runs of system.solver.t_end each. Errors name `where`
     (the scenario), a run too short for the resolution `where_t_end` (its solver t_end) if given."""
+    if not resolution > 0.0:
+        raise KitError(f"the frequency resolution (--resolution) must be greater than 0 Hz, not {resolution:g} Hz")
     row = _motor_row(system, motor, where)
     t0 = impulse_start(system, impulse, where)
     window = system.solver.t_end - t0

@@ -69,9 +69,9 @@ def analysis_system(kit: Kit, scenario: Entry, changes: Changes, impl: Sequence[
     fmin = a.fmin if changes.fmin is None else option_to_si("--fmin", changes.fmin, "Hz")
     fmax = a.fmax if changes.fmax is None else option_to_si("--fmax", changes.fmax, "Hz")
     df = a.df if changes.df is None else option_to_si("--df", changes.df, "Hz")
-    if not 0 <= fmin < fmax or df <= 0:
-        raise KitError(f"the frequencies need 0 <= fmin < fmax and df > 0 (fmin {fmin:g} Hz, fmax {fmax:g} Hz, "
-                       f"df {df:g} Hz)")
+    if not 0 <= fmin < fmax or df <= 0:  # the scenario's own values are checked where they are written
+        raise KitError(f"--fmin, --fmax, --df: the frequencies need 0 <= fmin < fmax and df > 0 (fmin {fmin:g} Hz, "
+                       f"fmax {fmax:g} Hz, df {df:g} Hz)")
     method = a.method if changes.method is None else changes.method
     if method not in ("direct", "modal"):
         raise KitError(f"--method must be direct or modal, not '{method}'")
@@ -131,7 +131,12 @@ def frequency_response(model: LinearModel) -> FrequencyResponse:
     a = model.system.analysis
     f = frequency_grid(a)
     started = time.perf_counter()
-    h = response(model.linear, f, a.method, a.modes_fmax)
+    try:
+        h = response(model.linear, f, a.method, a.modes_fmax)
+    except np.linalg.LinAlgError:
+        raise KitError(f"the dynamic stiffness is singular on the grid {f[0]:g} .. {f[-1]:g} Hz: the model moves "
+                       "freely at 0 Hz (a rigid-body mode) or has an undamped mode on a grid point; start fmin "
+                       "above 0 or shift the grid") from None
     forces = blocked_forces(model.linear, model.blocked, f) if a.blocked else np.zeros((f.size, 0, len(a.inputs)))
     return FrequencyResponse(f, h, tuple(i.name for i in a.inputs), tuple(UNITS[i.quantity] for i in a.inputs),
                              tuple(o.name for o in a.outputs), tuple(UNITS[o.quantity] for o in a.outputs),

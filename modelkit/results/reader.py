@@ -48,6 +48,10 @@ class Result:
 
     @property
     def time(self) -> np.ndarray:
+        if "time" not in self._file:
+            kind = self.attrs.get("kind", "")
+            raise KitError(f"not a time-domain result (no /time{'; a ' + kind + ' file' if kind else ''})",
+                           Where(self.path))
         return self._file["time"][()]
 
     @property
