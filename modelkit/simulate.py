@@ -49,8 +49,8 @@ def prepare(kit: Kit, scenario: Entry, impl: Sequence[str | Assignment] = (), se
     system = resolve_scenario(kit, scenario, impl, set_)
     solver = system.solver
     if t_end is not None:
-        if t_end <= 0:
-            raise KitError(f"--t-end must be positive, not {t_end} s")
+        if t_end * solver.output_rate < 1.0:
+            raise KitError(f"--t-end {t_end:g} s must be at least one output sample (1 / {solver.output_rate:g} Hz)")
         solver = replace(solver, t_end=t_end)
     if method is not None:
         if method not in ("bdf", "radau", "gen-alpha"):

@@ -140,6 +140,8 @@ CASES = [
     ("property-order-at-the-given-one", SPRING_IMPL, SPRING_ELEMENT,
      _family("wheel_rail", "rolling_radius: 460 mm, adhesion_reduction: 0.3"), "adhesion_reduction",
      "property 'slip_reduction' (1) must be at most 'adhesion_reduction' (0.3): Polach's k_S <= k_A", RESOLVE),
+    ("t-end-below-one-sample", "scenarios/sc.yaml", "solver: {t_end: 1 s}", "solver: {t_end: 1 us}", "t_end",
+     "solver t_end = 1e-06 s is shorter than one output sample", RESOLVE),
     ("reserved-parameter-name", "components/spring/component.yaml", "  c: {unit: N*s/m, default: 10}",
      "  c: {unit: N*s/m, default: 10}\n  pi: {unit: '1', default: 3}", "pi:", "'pi' cannot name a parameter", RESOLVE),
     ("irregularity-unknown-spectrum", "loadcases/lc.yaml", "excitations:",

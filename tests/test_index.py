@@ -61,6 +61,10 @@ def test_list_and_show(cli: Cli) -> None:
         "anchor": ["fixed"], "mass": ["point"], "spring": ["bushing", "linear"]}
     rows = json.loads(cli("list", "implementations", "--component", "spring", "--json").stdout)
     assert [r["name"] for r in rows] == ["bushing", "linear"]
+    unknown = cli("list", "implementations", "--component", "sprng")
+    assert unknown.exit_code == 2
+    assert unknown.stderr.strip() == ("error: --component: no component 'sprng' in the implementations "
+                                      "(did you mean 'spring'?)")
     rows = json.loads(cli("list", "implementations", "--where", "name=b*", "--json").stdout)
     assert [r["name"] for r in rows] == ["bushing"]
     shown = cli("show", "component", "spring").stdout

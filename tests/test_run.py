@@ -85,6 +85,8 @@ def test_solver_failure_exits_1_and_keeps_a_failed_file(cli: Cli, kit_dir: Path)
 
 def test_bad_run_options_exit_2(cli: Cli) -> None:
     assert cli("run", "scenarios/sc.yaml", "--t-end", "5 m").exit_code == 2
+    short = cli("run", "scenarios/sc.yaml", "--t-end", "1e-9 s")  # a result needs one output sample at least
+    assert short.exit_code == 2 and "--t-end 1e-09 s must be at least one output sample" in short.stderr
     bad = cli("run", "scenarios/sc.yaml", "--solver", "euler")
     assert bad.exit_code == 2 and "--solver must be" in bad.stderr
 

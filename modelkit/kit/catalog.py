@@ -70,6 +70,9 @@ def list_rows(engine: Engine, what: str, component: str | None = None,
         key = "name" if what == "components" else "component"
         if rows and key not in rows[0]:
             raise KitError(f"--component does not apply to '{what}'")
+        known = sorted({r[key] for r in rows})
+        if component not in known:
+            raise KitError(f"--component: no component '{component}' in the {what}" + did_you_mean(component, known))
         rows = [r for r in rows if r[key] == component]
     for key, pattern in where:
         if rows and key not in rows[0]:

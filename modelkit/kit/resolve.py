@@ -732,8 +732,12 @@ class Resolver:
                 raise KitError(f"solver {key} must be positive", where(key))
             return result
 
-        return sysm.SolverSettings(s["method"], value("t_end", "s"), value("step", "s"), value("output_rate", "Hz"),
-                                   s["rtol"], s["atol"], s["rho_inf"], s["initial"])
+        t_end, rate = value("t_end", "s"), value("output_rate", "Hz")
+        if t_end * rate < 1.0:
+            raise KitError(f"solver t_end = {t_end:g} s is shorter than one output sample (1 / {rate:g} Hz)",
+                           where("t_end"))
+        return sysm.SolverSettings(s["method"], t_end, value("step", "s"), rate, s["rtol"], s["atol"], s["rho_inf"],
+                                   s["initial"])
 
     def tree(self, node: Node) -> tuple[sysm.InstanceNode, ...]:
         return tuple(
