@@ -246,7 +246,8 @@ def test_bad_command_line_values_exit_2(kit: Path) -> None:
     cli = Cli(kit)
     for args, message in ((["frf", "chain2", "--at", "t 3"], "--at"), (["frf", "chain2", "--fmin", "3 m"], "--fmin"),
                           (["frf", "chain2", "--method", "exact"], "--method"),
-                          (["linearize", "chain2", "--export", "ss.txt"], "must end in .npz or .mat")):
+                          (["linearize", "chain2", "--export", "ss.txt"],
+                           "--export ss.txt: the file must end in .mat or .npz")):
         result = cli(*args)
         assert result.exit_code == 2 and message in result.stderr, result.stderr
     assert not (kit / "results").exists() and not (kit / "ss.txt").exists()
