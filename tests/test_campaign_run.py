@@ -111,6 +111,13 @@ def test_dask_local_cluster_gives_the_responses_of_the_process_pool(kit: Path, t
         assert db.execute("select count(*) from runs where status = 'complete'").fetchone() == (4,)
 
 
+def test_a_dask_address_that_is_no_scheduler_exits_2(kit: Path) -> None:
+    result = Cli(kit)("campaign", "campaigns/grid.yaml", "--dask", "bogus://x")
+    assert result.exit_code == 2, result.stdout + result.stderr
+    assert result.stderr.strip().startswith("error: --dask bogus://x: cannot reach the scheduler"), result.stderr
+    assert "Traceback" not in result.stderr
+
+
 BAD = {
     "unknown factor path": ("grid:\n  overrides:\n    joint.stifness_z: [1e6 N/m]\n", 6,
                             "override 'joint.stifness_z' matches no parameter (did you mean 'joint.stiffness_z'?)"),

@@ -168,6 +168,18 @@ def test_outputs_that_would_overwrite_an_input_or_fail_are_refused_first(run: Pa
     assert not list(tmp_path.iterdir())
 
 
+def test_report_of_a_file_without_time_writes_nothing(tmp_path: Path) -> None:
+    import h5py
+
+    modes = tmp_path / "modes.h5"
+    with h5py.File(modes, "w") as f:
+        f.attrs["kind"] = "modes"
+    result = CliRunner().invoke(app, ["report", str(modes)])
+    assert result.exit_code == 2, result.output
+    assert "not a time-domain result (no /time; a modes file)" in result.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["modes.h5"]
+
+
 def test_a_post_group_is_replaced_only_when_its_successor_is_complete(run: Path, tmp_path: Path) -> None:
     result_file = tmp_path / "runup.h5"
     shutil.copy(run, result_file)

@@ -142,7 +142,7 @@ class Dask:
         else:
             try:
                 client = Client(self.address, timeout=10)
-            except (OSError, TimeoutError) as exc:
+            except (OSError, TimeoutError, ValueError) as exc:  # ValueError: not a scheduler address
                 raise KitError(f"--dask {self.address}: cannot reach the scheduler ({exc})") from None
         slots = max(1, sum(client.nthreads().values()))
         try:

@@ -219,7 +219,8 @@ def resample_to_angle(signal: Signal, speed: Signal, max_order: float, min_speed
     t, ws = signal.time[i0:i1], w[i0:i1]
     if np.any(ws <= 0):
         raise ValueError(f"speed channel '{speed.name}' reverses or stops within the analysed range "
-                         f"({t[0]:.4g} s to {t[-1]:.4g} s); choose a larger min_speed")
+                         f"({t[0]:.4g} s to {t[-1]:.4g} s), where the speed exceeds 5 % of its largest value; an "
+                         f"order analysis needs a shaft turning one way")
     theta = cumulative_trapezoid(ws, t, initial=0.0)
     fs = signal.rate
     n_rev = int(np.ceil(OVERSAMPLING * max_order))

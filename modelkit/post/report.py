@@ -32,6 +32,8 @@ def write_report(result: Path, output: Path | None = None) -> Path:
     """Write the report page (and its figures in a folder next to it); returns the page."""
     page = output or result.with_suffix(".html")
     folder = page.with_suffix("")
+    with open_result(result) as r:
+        r.require_time_series()  # before anything is written
     folder.mkdir(parents=True, exist_ok=True)
     with open_result(result) as r:
         sensors = sorted({p.split("/")[1] for p, unit, _, shape in r.channels()

@@ -46,12 +46,16 @@ class Result:
     def status(self) -> str:
         return str(self.attrs.get("status", "unknown"))
 
-    @property
-    def time(self) -> np.ndarray:
+    def require_time_series(self) -> None:
+        """A KitError on the file unless it is a time-domain result (modes and FRF files have no /time)."""
         if "time" not in self._file:
             kind = self.attrs.get("kind", "")
             raise KitError(f"not a time-domain result (no /time{'; a ' + kind + ' file' if kind else ''})",
                            Where(self.path))
+
+    @property
+    def time(self) -> np.ndarray:
+        self.require_time_series()
         return self._file["time"][()]
 
     @property
