@@ -78,6 +78,13 @@ def series_damper(path: str, a: str, b: str, k: float, c: float):
     return _element(path, "series_damper", a, b, {"stiffness": float(k), "damping": float(c)})
 
 
+def maxwell_oscillator(k: float, c: float, mass: float):
+    """A mass (body `m`, marker `m.p` at its centre) hung from the ground by a spring k in series with
+    a damper c (element `sd`, a Maxwell element with one state)."""
+    return system([body("m", mass, (0, 0, -1))], [marker("g", "ground"), marker("m.p", "m", (0, 0, -1))],
+                  [series_damper("sd", "g", "m.p", k, c)])
+
+
 def viscoelastic(path: str, a: str, b: str, k1: float, k2: float, c: float):
     return _element(path, "viscoelastic", a, b, {"stiffness": float(k1), "parallel_stiffness": float(k2),
                                                  "damping": float(c)})

@@ -54,16 +54,14 @@ def test_state_space_of_a_maxwell_element_with_state_outputs() -> None:
     # 1989, ch. 3), so per force on the mass x = 1 / (S_e - w^2 m), its acceleration is -w^2 x and
     # the element's force on the mass (its `to` marker) is -S_e x. The acceleration and force
     # rows of C and D carry the element state (C_z - C_a M^-1 G).
-    from dynamics_helpers import body, marker, series_damper, system
+    from dynamics_helpers import maxwell_oscillator
     from modelkit.linear.linearize import linearize
     from modelkit.linear.operating_point import static_point
     from modelkit.mbs.assembly import assemble
     from modelkit.mbs.system import AnalysisInput, AnalysisOutput
 
     k, c, mass = 2.0e4, 50.0, 1.0
-    s = system([body("m", mass, (0, 0, -1))], [marker("g", "ground"), marker("m.p", "m", (0, 0, -1))],
-               [series_damper("sd", "g", "m.p", k, c)])
-    assembly = assemble(s)
+    assembly = assemble(maxwell_oscillator(k, c, mass))
     linear = linearize(assembly, static_point(assembly), [AnalysisInput("f", "m.p", "force", (0, 0, 1))],
                        [AnalysisOutput("z", "displacement", (0, 0, 1), marker="m.p"),
                         AnalysisOutput("a", "acceleration", (0, 0, 1), marker="m.p"),

@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from conftest import write_kit
-from dynamics_helpers import (body, bushing, diag, drive, harmonic_fit, load, marker, quat_to_matrix, run,
-                              series_damper, settings, system)
+from dynamics_helpers import (body, bushing, diag, drive, harmonic_fit, load, marker, maxwell_oscillator,
+                              quat_to_matrix, run, settings, system)
 from linear_kit import C1, C2, K1, K2, KIT, M1, M2
 from modelkit.kit.folder import read_kit
 from modelkit.kit.resolve import resolve_scenario, scenario_entry
@@ -112,9 +112,7 @@ def test_maxwell_element_dynamic_stiffness() -> None:
     # the dynamic stiffness k c i w / (k + c i w) (closed form of the Maxwell element, e.g.
     # Tschoegl, The Phenomenological Theory of Linear Viscoelastic Behavior, 1989, ch. 3).
     k, c, mass = 2.0e4, 50.0, 1.0
-    s = system([body("m", mass, (0, 0, -1))], [marker("g", "ground"), marker("m.p", "m", (0, 0, -1))],
-               [series_damper("sd", "g", "m.p", k, c)])
-    a = assemble(s)
+    a = assemble(maxwell_oscillator(k, c, mass))
     ls = linearize(a, static_point(a), [AnalysisInput("f", "m.p", "force", (0, 0, 1))],
                    [AnalysisOutput("z", "displacement", (0, 0, 1), marker="m.p"),
                     AnalysisOutput("F", "force", (0, 0, 1), element="sd")])
