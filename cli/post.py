@@ -29,9 +29,27 @@ def _reports(command: Callable[..., Any]) -> Callable[..., Any]:
     def guarded(*args: Any, **kwargs: Any) -> Any:
         from modelkit_cli.app import reports_kit_errors
 
+        _warn_if_incomplete(kwargs.get("result"))
         return reports_kit_errors(command)(*args, **kwargs)
 
     return guarded
+
+
+def _warn_if_incomplete(result: Path | None) -> None:
+    """A warning when the result holds a run that did not end (interrupted, failed): its channels stop
+    where the run stopped, and so does the analysis."""
+    import h5py
+
+    try:
+        with h5py.File(result, "r") as f:
+            status = f.attrs.get("status", "complete")
+            end = float(f["time"][-1]) if "time" in f and f["time"].size else None
+    except (OSError, TypeError):  # not a readable HDF5 file: the command reports it
+        return
+    status = status.decode() if isinstance(status, bytes) else str(status)
+    if status != "complete":
+        reached = f", its channels end at t = {end:g} s" if end is not None else ""
+        views.warning(f"{display_path(result)} holds a run that is '{status}'{reached}")
 
 
 def _show(title: str, written) -> None:

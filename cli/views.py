@@ -42,6 +42,10 @@ def error(message: str) -> None:
     error_console.print(f"error: {message}", markup=False)
 
 
+def warning(message: str) -> None:
+    error_console.print(f"warning: {message}", markup=False)
+
+
 def _cell(value: Any) -> str:
     if isinstance(value, list):
         return ", ".join(str(v) for v in value)

@@ -126,6 +126,27 @@ def test_compare_reports_the_speed_shift_of_a_stretched_measurement(run: Path, t
         assert shift == pytest.approx(-measured / 11, abs=0.01 * measured + 5)
 
 
+def test_compare_refuses_a_measured_channel_of_another_quantity(run: Path, tmp_path: Path) -> None:
+    with open_result(run) as r:
+        t, n = r.time, r["operating/motor_speed"].data
+    measurement = tmp_path / "measured.csv"
+    rows = "".join(f"{float(a)!r}, {float(b)!r}\n" for a, b in zip(t, n))
+    measurement.write_text("time [s], motor_speed [rad/s]\n" + rows)
+    result = CliRunner().invoke(app, ["post", "compare", str(run), "housing.acceleration.z", str(measurement),
+                                      "--order", "mesh_1", "--measured", "motor_speed", "--measured-speed",
+                                      "motor_speed", "--plot", str(tmp_path / "c.png")])
+    assert result.exit_code == 2, result.output
+    assert ("--measured motor_speed is in rad/s, the computed housing.acceleration.z in m/s^2: compare the same "
+            "quantity") in result.output
+    assert not (tmp_path / "c.png").exists()
+    measurement.write_text("time [s], motor_speed [rad/s]\n0.0, 1.0\nabc, 2.0\n")  # a mistake in the file: its line, once
+    result = CliRunner().invoke(app, ["post", "compare", str(run), "housing.acceleration.z", str(measurement),
+                                      "--order", "mesh_1", "--measured", "motor_speed", "--measured-speed",
+                                      "motor_speed"])
+    assert result.exit_code == 2 and result.output.count("measured.csv") == 1, result.output
+    assert "measured.csv:3:" in result.output, result.output
+
+
 @pytest.mark.parametrize("args, message", [
     (["spectrum", "housing.acceleration"], "no channel 'housing.acceleration'"),
     (["spectrum", "sensors/housing/acceleration"], "is a vector (3 components): give a direction"),
@@ -166,6 +187,20 @@ def test_outputs_that_would_overwrite_an_input_or_fail_are_refused_first(run: Pa
     assert len(lines) == 1 and lines[0].startswith(f"error: {option} ") and message in lines[0], result.output
     assert run.read_bytes() == before
     assert not list(tmp_path.iterdir())
+
+
+def test_post_on_an_interrupted_run_warns(run: Path, tmp_path: Path) -> None:
+    import h5py
+
+    partial = tmp_path / "partial.h5"
+    shutil.copy(run, partial)
+    with h5py.File(partial, "r+") as f:
+        f.attrs["status"] = "interrupted"
+        end = float(f["time"][-1])
+    result = CliRunner().invoke(app, ["post", "spectrum", str(partial), "housing.acceleration.z", "--plot",
+                                      str(tmp_path / "s.png"), "--csv", str(tmp_path / "s.csv")])
+    assert result.exit_code == 0, result.output
+    assert f"warning: {partial} holds a run that is 'interrupted', its channels end at t = {end:g} s" in result.output
 
 
 def test_report_of_a_file_without_time_writes_nothing(tmp_path: Path) -> None:

@@ -88,6 +88,8 @@ def _checked(call, where: Path):
     """Run a computation; its ValueErrors (bad options) become one-line kit errors on the result file."""
     try:
         return call()
+    except KitError:  # already placed (a measurement file's line)
+        raise
     except ValueError as exc:
         raise KitError(str(exc), Where(where)) from None
 
@@ -399,7 +401,11 @@ def compare(result: Path, channel: str, order_name: str, measurement: Path, meas
     # the measured speed channel stands for the order's reference shaft
     speed = _checked(lambda: m.signal(measured_speed), measurement)
     speed = Signal(speed.time, speed.values, speed.unit, f"operating/{order.reference}")
-    measured = _checked(lambda: cut(m.signal(measured_channel), speed), measurement)
+    measured_signal = _checked(lambda: m.signal(measured_channel), measurement)
+    if measured_signal.unit != signal.unit:  # both in SI: a different unit is a different quantity
+        raise KitError(f"--measured {measured_channel} is in {measured_signal.unit}, the computed {channel} in "
+                       f"{signal.unit}: compare the same quantity", Where(measurement))
+    measured = _checked(lambda: cut(measured_signal, speed), measurement)
     c = _checked(lambda: compare_tools.compare_order_cuts(measured.speed_rpm / RPM_PER_RAD_S, measured.amplitude,
                                                           computed.speed_rpm / RPM_PER_RAD_S, computed.amplitude,
                                                           unit=signal.unit), result)
