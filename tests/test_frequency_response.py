@@ -162,7 +162,7 @@ def _line(path: Path, text: str) -> int:
 
 BAD = [
     # (what, replace in scenarios/chain2.yaml, the line's marker, message part, extra CLI arguments)
-    ("unknown CLI input", None, "inputs:", "unknown input 'f3' (have: f1, f2)", ["--input", "f3"]),
+    ("unknown CLI input", None, "inputs:", "--input: unknown input 'f3' (have: f1, f2)", ["--input", "f3"]),
     ("unknown marker", ("marker: m2.centre, quantity: force", "marker: m2.centr, quantity: force"), "f2:",
      "has no marker 'centr'", []),
     ("unknown element", ("element: s1.spring", "element: s1.sprung"), "spring1:", "unknown element 's1.sprung'", []),

@@ -49,7 +49,7 @@ def _select(available: tuple, names: Sequence[str], what: str, where: Where) -> 
         raise KitError(f"the scenario's analysis defines no {what}s (analysis: {what}s)", where)
     for name in names:
         if name not in by_name:
-            raise KitError(f"unknown {what} '{name}'" + did_you_mean(name, by_name), where)
+            raise KitError(f"--{what}: unknown {what} '{name}'" + did_you_mean(name, by_name), where)
     return tuple(by_name[n] for n in names) if names else available
 
 
