@@ -153,8 +153,7 @@ def run(
     from modelkit.output_files import RESULT, checked_output
     from modelkit.simulate import prepare, run_scenario
 
-    if output is not None:
-        checked_output(output, "-o", RESULT)
+    checked_output(output, "-o", RESULT)
     kit_dir = kit_folder(scenario, kit)
     kit_obj, engine, _ = _open(kit_dir, scenario)
     end = option_to_si("--t-end", t_end, "s") if t_end is not None else None
@@ -216,8 +215,7 @@ def report(result: Annotated[Path, typer.Argument(help="Result file (.h5).")],
     from modelkit.output_files import checked_output
     from modelkit.post.report import write_report
 
-    if output is not None:
-        checked_output(output, "-o", (".html",))
+    checked_output(output, "-o", (".html",))
     views.console.print(f"wrote {write_report(result, output)}")
 
 

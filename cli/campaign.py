@@ -121,8 +121,7 @@ def run(
     from modelkit.campaign.summary import write_csv, write_hdf5
     from modelkit.output_files import checked_output
 
-    if junit is not None:
-        checked_output(junit, "--junit", (".xml",))
+    checked_output(junit, "--junit", (".xml",))
     kit_obj, engine = _open(campaign, kit)
     plan = plan_campaign(kit_obj, campaign_entry(kit_obj, campaign))
     executor = executor_for(workers, dask, in_process)
@@ -177,8 +176,7 @@ def compare(name: Annotated[str, typer.Argument(help="Campaign name or file.")],
     from modelkit.campaign.runner import campaign_folder
     from modelkit.output_files import PLOT, checked_output
 
-    if output is not None:
-        checked_output(output, "-o", PLOT)
+    checked_output(output, "-o", PLOT)
     kit_obj, plan, summary = _stored_summary(name, kit)
     path = compare_plot(summary, response, output or campaign_folder(kit_obj, plan.name) / f"{response}.png", factor)
     views.console.print(f"wrote {display_path(path)}")

@@ -44,8 +44,7 @@ def build(
     from modelkit.flex.spec import build_flexible_body
     from modelkit.output_files import RESULT, checked_output
 
-    if output is not None:
-        checked_output(output, "-o", RESULT)
+    checked_output(output, "-o", RESULT)
     if json_:
         _, report = build_flexible_body(spec, output)
         views.console.print_json(json.dumps(report.as_dict()))

@@ -26,7 +26,7 @@ def gain(
     first = scenarios[0]
     kit_dir = kit_folder(first, kit)
     kit_obj, _, _ = _open(kit_dir)
-    plot = checked_output(out, "--out", PLOT) if out else kit_obj.root / "results" / f"{Path(first).stem}.gain.png"
+    plot = checked_output(out, "--out", PLOT) or kit_obj.root / "results" / f"{Path(first).stem}.gain.png"
     curves = variant_gains(kit_obj, scenarios, output, plot)
     rows = []
     for name, g in curves.gains.items():

@@ -51,9 +51,7 @@ def frf(
     from modelkit.linear.study import Changes, frequency_response, write_frequency_response
     from modelkit.output_files import RESULT, checked_output
 
-    if out is not None:
-        checked_output(out, "--out", RESULT)
-
+    checked_output(out, "--out", RESULT)
     model, kit_obj = _model(scenario, Changes(input_, output, at, fmin, fmax, df, method), impl, set_, result, kit)
     response = frequency_response(model)
     path = out or kit_obj.root / "results" / f"{model.system.scenario}_frf.h5"

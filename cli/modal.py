@@ -40,7 +40,7 @@ def modal(
     kit_obj, _, _ = _open(kit_dir)
     fmax_hz = option_to_si("--fmax", fmax, "Hz") if fmax is not None else None
     system = with_operating_point(prepare(kit_obj, scenario_entry(kit_obj, scenario), impl, set_), at)
-    output = checked_output(out, "--out", RESULT) if out else kit_obj.root / "results" / f"{system.scenario}.modes.h5"
+    output = checked_output(out, "--out", RESULT) or kit_obj.root / "results" / f"{system.scenario}.modes.h5"
     with views.console.status("linearising and solving the eigenproblem"):
         study = modal_study(system, output, fmax_hz, coupling, markers, sensitivity, compare,
                             kit_obj.root / "results" / f"{system.scenario}.h5")

@@ -13,9 +13,12 @@ RESULT = (".h5", ".hdf5")
 PLOT = (".png", ".pdf", ".svg")
 
 
-def checked_output(path: Path | str, option: str, suffixes: tuple[str, ...]) -> Path:
+def checked_output(path: Path | str | None, option: str, suffixes: tuple[str, ...]) -> Path | None:
     """`path` if a command may write it: one of `suffixes`, not a folder, in a folder that exists
-    (or can be made) and is writable; else a KitError naming `option`."""
+    (or can be made) and is writable; else a KitError naming `option`. None (the option not given:
+    the command's default name) stays None."""
+    if path is None:
+        return None
     path = Path(path)
     if path.suffix.lower() not in suffixes:
         raise KitError(f"{option} {path}: the file must end in {' or '.join(suffixes)}")

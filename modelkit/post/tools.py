@@ -41,10 +41,8 @@ def _label(spec: str) -> str:
 
 
 def _outputs(result: Path, tool: str, spec: str, plot: Path | None, csv: Path | None) -> tuple[Path, Path, str]:
-    if plot is not None:
-        checked_output(plot, "--plot", PLOT)
-    if csv is not None:
-        checked_output(csv, "--csv", (".csv",))
+    checked_output(plot, "--plot", PLOT)
+    checked_output(csv, "--csv", (".csv",))
     stem = result.with_suffix("")
     label = _label(spec)
     return (plot or Path(f"{stem}.{tool}.{label}.png"), csv or Path(f"{stem}.{tool}.{label}.csv"), label)
