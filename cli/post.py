@@ -38,18 +38,20 @@ def _reports(command: Callable[..., Any]) -> Callable[..., Any]:
 def _warn_if_incomplete(result: Path | None) -> None:
     """A warning when the result holds a run that did not end (interrupted, failed): its channels stop
     where the run stopped, and so does the analysis."""
-    import h5py
+    from modelkit.kit.errors import KitError
+    from modelkit.results import open as open_result
 
-    try:
-        with h5py.File(result, "r") as f:
-            status = f.attrs.get("status", "complete")
-            end = float(f["time"][-1]) if "time" in f and f["time"].size else None
-    except (OSError, TypeError):  # not a readable HDF5 file: the command reports it
+    if result is None:
         return
-    status = status.decode() if isinstance(status, bytes) else str(status)
-    if status != "complete":
-        reached = f", its channels end at t = {end:g} s" if end is not None else ""
-        views.warning(f"{display_path(result)} holds a run that is '{status}'{reached}")
+    try:
+        with open_result(result) as r:
+            if r.status in ("complete", "unknown"):
+                return
+            time = r.time
+    except KitError:  # not a time-domain result file: the command itself says so
+        return
+    reached = f", its channels end at t = {time[-1]:g} s" if time.size else ""
+    views.warning(f"{display_path(result)} holds a run that is '{r.status}'{reached}")
 
 
 def _show(title: str, written) -> None:
