@@ -32,8 +32,9 @@ def _result(path: Path) -> Path:
     omega = _speed_rad_s(t)
     angle = 2 * np.pi * (300.0 * t + 300.0 * t**2) / 60.0  # integral of omega dt
     accel = np.zeros((t.size, 3))
-    accel[:, 2] = _amplitude(omega * 60 / (2 * np.pi)) * np.cos(ORDER * angle) + LINE * np.cos(2 * np.pi * LINE_HZ * t) \
-        + NOISE * np.random.default_rng(3).standard_normal(t.size)
+    order = _amplitude(omega * 60 / (2 * np.pi)) * np.cos(ORDER * angle)
+    noise = NOISE * np.random.default_rng(3).standard_normal(t.size)
+    accel[:, 2] = order + LINE * np.cos(2 * np.pi * LINE_HZ * t) + noise
     with h5py.File(path, "w") as f:
         f["time"] = t
         for name, data, unit in (("operating/motor_speed", omega, "rad/s"), ("operating/mesh_1", ORDER * omega / (2 * np.pi), "Hz"),

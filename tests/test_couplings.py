@@ -391,5 +391,6 @@ def test_couplings_from_kit_documents_in_si_units(tmp_path: Path) -> None:
 
 
 def test_too_few_wedges_are_refused_where_they_are_set(tmp_path: Path) -> None:
-    with pytest.raises(KitError, match="wedge/implementation.yaml:8: element .c.wedges. property .wedges. = 2 must be at least 3"):
+    with pytest.raises(KitError,
+                       match="wedge/implementation.yaml:8: element .c.wedges. property .wedges. = 2 must be at least 3"):
         resolve_shafts(tmp_path, set_=("c.wedges=2",))

@@ -118,7 +118,8 @@ def test_bad_requests_are_refused_with_a_clear_message() -> None:
         em_stiffness_by_frf(sys, "rotor_motor", "kick")
     with pytest.raises(KitError, match=r"element 'load' is a viscous_coupling, not a traction_motor"):
         em_stiffness_by_frf(sys, "load", "kick")
-    with pytest.raises(KitError, match=r"the frequency resolution \(--resolution\) must be greater than 0 Hz, not 0 Hz"):
+    with pytest.raises(KitError,
+                       match=r"the frequency resolution \(--resolution\) must be greater than 0 Hz, not 0 Hz"):
         em_stiffness_by_frf(sys, "motor", "kick", resolution=0.0)
     # 0.2 s after the impulse resolve 5 Hz, not 2 Hz
     with pytest.raises(KitError, match=r"ends 0.2 s after the impulse at 0.2 s, too short for a frequency "

@@ -112,7 +112,8 @@ def test_dmig_six_dof_shaft_in_mm_t_s_scales_rotations_by_length_squared(tmp_pat
     c = sp.diags(np.tile([1e-3, 1e-3, 1e-3, 1.0, 1.0, 1.0], fe.node_ids.size))
     punch, nodes = tmp_path / "shaft.pch", tmp_path / "grids.csv"
     _write_dmig(punch, {"MAAX": 1e3 * c @ fe.mass @ c, "KAAX": 1e3 * c @ fe.stiffness @ c}, fe.node_ids, 6, "free")
-    nodes.write_text("".join(f"{i} {x!r} {y!r} {z!r}\n" for i, (x, y, z) in zip(fe.node_ids.tolist(), (fe.node_xyz * 1e3).tolist())))
+    rows = zip(fe.node_ids.tolist(), (fe.node_xyz * 1e3).tolist())
+    nodes.write_text("".join(f"{i} {x!r} {y!r} {z!r}\n" for i, (x, y, z) in rows))
     back = read_dmig(punch, nodes, length_unit="mm", mass_unit="t")
     assert back.dofs_per_node == 6
     m, _, j = fe_mass_properties(back)

@@ -139,7 +139,8 @@ def test_compare_refuses_a_measured_channel_of_another_quantity(run: Path, tmp_p
     assert ("--measured motor_speed is in rad/s, the computed housing.acceleration.z in m/s^2: compare the same "
             "quantity") in result.output
     assert not (tmp_path / "c.png").exists()
-    measurement.write_text("time [s], motor_speed [rad/s]\n0.0, 1.0\nabc, 2.0\n")  # a mistake in the file: its line, once
+    # a mistake in the file: its line, named once
+    measurement.write_text("time [s], motor_speed [rad/s]\n0.0, 1.0\nabc, 2.0\n")
     result = CliRunner().invoke(app, ["post", "compare", str(run), "housing.acceleration.z", str(measurement),
                                       "--order", "mesh_1", "--measured", "motor_speed", "--measured-speed",
                                       "motor_speed"])

@@ -632,7 +632,8 @@ class Resolver:
                          if exc.reference else None)
             props = self._properties(spec, exc.parameters, self.loadcase, ("excitations", name), self.root.scope,
                                      f"excitation '{name}'")
-            result.append(sysm.Excitation(name, spec.name, marker, reference, props, self.loadcase.where("excitations", name)))
+            result.append(sysm.Excitation(name, spec.name, marker, reference, props,
+                                          self.loadcase.where("excitations", name)))
         return result
 
     def _value_channel(self, name: str, op, elements: list[sysm.Element]) -> sysm.Operating:
