@@ -34,13 +34,12 @@ def write_report(result: Path, output: Path | None = None) -> Path:
     folder = page.with_suffix("")
     with open_result(result) as r:
         r.require_time_series()  # before anything is written
-    folder.mkdir(parents=True, exist_ok=True)
-    with open_result(result) as r:
         sensors = sorted({p.split("/")[1] for p, unit, _, shape in r.channels()
                           if p.startswith("sensors/") and p.endswith("/acceleration")})
         loads = [p for p, *_ in r.channels() if p.startswith("forces/") and p.endswith("/force")
                  and any(k in p for k in ("mount", "coupling", "spring", "damper"))]
         status, scenario = r.status, r.attrs.get("scenario", "")
+    folder.mkdir(parents=True, exist_ok=True)
     declared = sorted(orders_from_result(result))
     sections: list[tuple[str, list[Path], list[tuple[str, str]]]] = []
     speeds = _operating_plot(result, folder)
